@@ -1,0 +1,20 @@
+# Hierarchical pack of the paper (Section VI): 5 modules in series, each 4S16P.
+defaults:
+  - cell: simscape_default
+  - _self_
+name: pack_5x4s16p
+modules_in_series: 5
+cells_in_series: 4
+cells_in_parallel: 16
+wiring_resistance_ohm: 0.05   # battery.inResistance, Table 3 / Eq. (12)
+soc_initial: 1.0
+soc_min: 0.0
+soc_regen_max: 1.0
+cell_voltage_min_v: 3.0
+cell_voltage_max_v: 4.2
+cutoff_action: stop
+spread:                       # cell-to-cell variation; none in the paper
+  capacity_rel_std: 0.0
+  resistance_rel_std: 0.0
+  soc_std: 0.0
+  seed: 0

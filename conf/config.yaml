@@ -1,0 +1,18 @@
+# Primary config: the paper's "Modified" model (Table 3) on its 1000 s run.
+# `schema` (model/config.py) comes first so every group below is type-checked.
+defaults:
+  - schema
+  - vehicle: ebaja_atv
+  - motor: pmsm_8p4kw
+  - driver: pid
+  - battery: pack_5x4s16p
+  - cycle: atv_competition
+  - sim: reference
+  - analytics: paper
+  - _self_
+
+hydra:
+  run:
+    dir: results/runs/${now:%Y-%m-%d_%H-%M-%S}
+  job:
+    chdir: false

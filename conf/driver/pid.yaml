@@ -1,0 +1,14 @@
+# PID speed controller: wheel-force demand from the speed error.
+# The MathWorks model's PID (P = 1, I = 1 on rpm error, torque out) is a
+# much stiffer loop: 1 km/h of error there asks ~70 Nm. We tune ours by pole
+# placement on the plant m dv/dt = F: a critically damped pair at
+# w_n = 2 rad/s gives kp = 2*zeta*w_n*m and ki = w_n^2*m for m = 270 kg.
+# Road load and grade are then rejected by the integral term, and a linear
+# ramp of the reference is tracked with no steady error (type-2 loop).
+name: pid
+kp_n_per_mps: 1080.0
+ki_n_per_m: 1080.0
+kd_n_s2_per_m: 0.0
+derivative_filter_s: 0.1
+regen_fraction: 1.0           # offer the whole braking demand to the motor first
+brake_force_max_n: 4000.0     # friction brakes (19.05 mm bore, Table 3), ~1.5 g

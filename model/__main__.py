@@ -1,0 +1,57 @@
+"""Hydra app: ``python -m model [overrides]``.
+
+Writes into Hydra's run directory (``hydra.run.dir=DIR`` sets it):
+``timeseries.parquet`` (the resolved config in its metadata, key
+``model.config``), ``summary.json`` and, with ``sim.record_cells=true``,
+``cells.parquet``.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import sys
+
+import hydra
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import DictConfig, OmegaConf
+
+from . import ConfigError, simulate
+from .config import register
+from .io import write_json, write_parquet
+
+log = logging.getLogger("model")
+CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
+
+
+@hydra.main(config_path=CONF_DIR, config_name="config", version_base=None)
+def main(cfg: DictConfig) -> None:
+    out = HydraConfig.get().runtime.output_dir
+    try:
+        result = simulate(cfg)
+    except ConfigError as exc:
+        log.error("invalid configuration: %s", exc)
+        sys.exit(2)
+    meta = {"model.config": OmegaConf.to_yaml(cfg, resolve=True)}
+    write_parquet(result.timeseries, os.path.join(out, "timeseries.parquet"), meta)
+    if result.cells is not None:
+        write_parquet(result.cells, os.path.join(out, "cells.parquet"), meta)
+    write_json(result.summary, os.path.join(out, "summary.json"))
+    s = result.summary
+    if s["cutoff"]:
+        log.warning("pack cut-off (%s) at t = %.1f s: the run stopped there", s["cutoff"], s["duration_s"])
+    if s["derated_s"] > 0:
+        log.warning("power derated by the pack for %.1f s", s["derated_s"])
+    log.info(
+        "%.0f s, %.3f km: %.4f kWh (%.1f Wh/km), SOC %.4f -> %.4f, linear range %.2f -> %.2f km, "
+        "tracking rms %.2f km/h (max %.2f)",
+        s["duration_s"], s["distance_km"], s["energy_kwh"], s["specific_energy_wh_per_km"],
+        s["soc_initial"], s["soc_final"], s["range_linear_km_initial"], s["range_linear_km_final"],
+        s["speed_error_rms_kmh"], s["speed_error_max_kmh"],
+    )
+    log.info("wrote %s", out)
+
+
+if __name__ == "__main__":
+    register()
+    main()

@@ -1,0 +1,193 @@
+"""Energy analytics, Eq. (13) to (19), and the run's headline figures.
+
+Everything here is computed from what the time loop recorded; nothing feeds
+back into the simulation.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Dict
+
+import numpy as np
+import pandas as pd
+
+from . import battery
+from .timeloop import RawRun
+
+J_PER_KWH = 3.6e6
+KMH = 3.6
+RPM = 60.0 / (2.0 * math.pi)
+
+
+def remaining_energy_j(soc: np.ndarray, run: RawRun) -> np.ndarray:
+    """Energy left in the cells above the discharge cut-off, from the pack SOC.
+
+    N_series_groups * Q_group * int_{soc_min}^{soc} V0(s) ds: the OCV table
+    integrated, so the estimator sees the same chemistry the cells have.
+    """
+    p = run.pack
+    q = p.group_capacity.mean() * battery.series_groups(p)
+    floor = battery.ocv_integral(run.config.battery.soc_min, p)
+    return q * np.maximum(battery.ocv_integral(soc, p) - floor, 0.0)
+
+
+def timeseries(run: RawRun) -> pd.DataFrame:
+    """One row per output step: the paper's nine ports (Sec. V-A) first, then the rest."""
+    s = run.signals
+    a = run.config.analytics
+    distance_km = s["distance_m"] / 1000.0
+    energy_kwh = s["energy_j"] / J_PER_KWH                        # Eq. (14)
+    spec = np.full_like(energy_kwh, np.nan)                        # Eq. (16), Wh/km
+    warm = (s["time_s"] >= a.range_warmup_s) & (distance_km >= max(a.range_warmup_km, 1e-9))
+    spec[warm] = energy_kwh[warm] * 1000.0 / distance_km[warm]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        range_energy = np.where(warm & (spec > 0), remaining_energy_j(s["soc"], run) / 3600.0 / spec, np.nan)
+    cols = {
+        "time_s": s["time_s"],
+        "velocity_kmh": s["speed_mps"] * KMH,
+        "motor_speed_rpm": s["motor_speed_rad_s"] * RPM,
+        "soc": s["soc"],
+        "soc_range_km": a.range_full_km * s["soc"],                # Eq. (15)
+        "current_a": s["pack_current_a"],
+        "voltage_v": s["pack_voltage_v"],
+        "distance_km": distance_km,
+        "motor_torque_nm": s["motor_torque_nm"],
+        "energy_kwh": energy_kwh,
+        "speed_ref_kmh": s["speed_ref_mps"] * KMH,
+        "power_w": s["pack_power_w"],                              # Eq. (13)
+        "specific_energy_wh_per_km": spec,
+        "range_energy_km": range_energy,                           # Eq. (17)
+        "charge_ah": s["charge_c"] / 3600.0,
+        "tractive_force_n": s["tractive_force_n"],
+        "brake_force_n": s["brake_force_n"],
+        "grade_deg": np.rad2deg(s["grade_rad"]),
+        "cell_voltage_min_v": s["cell_voltage_min_v"],
+        "cell_voltage_max_v": s["cell_voltage_max_v"],
+        "cell_soc_min": s["cell_soc_min"],
+        "cell_soc_max": s["cell_soc_max"],
+        "limit": s["limit"].astype(np.int8),
+    }
+    for m in range(run.modules.shape[1]):
+        cols[f"module_{m + 1}_soc"] = run.modules[0, m]
+        cols[f"module_{m + 1}_voltage_v"] = run.modules[1, m]
+        cols[f"module_{m + 1}_current_a"] = run.modules[2, m]
+    return pd.DataFrame(cols)
+
+
+def cell_states(run: RawRun) -> pd.DataFrame:
+    """Long table of every cell's states at every output step (sim.record_cells=true)."""
+    if run.cells.shape[1] == 0:
+        raise ValueError("cell states were not recorded; run with sim.record_cells=true")
+    rows, n_g, n_p = run.cells.shape[1:]
+    gpm = run.pack.groups_per_module
+    t = run.signals["time_s"]
+    group = np.tile(np.repeat(np.arange(n_g), n_p), rows)
+    return pd.DataFrame({
+        "time_s": np.repeat(t, n_g * n_p),
+        "module": (group // gpm + 1).astype(np.int16),
+        "group": (group % gpm + 1).astype(np.int16),
+        "cell": np.tile(np.arange(1, n_p + 1), rows * n_g).astype(np.int16),
+        "current_a": run.cells[0].ravel(),
+        "voltage_v": run.cells[1].ravel(),
+        "soc": run.cells[2].ravel(),
+        "throughput_ah": run.cells[3].ravel(),
+        "group_voltage_v": np.repeat(run.groups[0].ravel(), n_p),
+        "group_soc": np.repeat(run.groups[1].ravel(), n_p),
+    })
+
+
+def energy_balance(run: RawRun) -> Dict[str, float]:
+    """Chemical energy released by the cells against where it went (J).
+
+    The released energy is a state function (each cell's OCV integrated over
+    the SOC it lost); the destinations are accumulated in the loop from their
+    own physical laws, so their sum closing on it is a check, not an identity.
+    """
+    acc = run.accumulators
+    p = run.pack
+    released = battery.chemical_energy(run.soc_cells_initial, p) - battery.chemical_energy(run.soc_cells_final, p)
+    v_end = run.signals["speed_mps"][-1]
+    terms = {
+        "aero_j": acc["aero_j"],
+        "rolling_j": acc["rolling_j"],
+        "grade_j": acc["grade_j"],
+        "kinetic_j": 0.5 * run.config.vehicle.mass_kg * v_end**2,
+        "brake_j": acc["brake_j"],
+        "gear_loss_j": acc["gear_loss_j"],
+        "motor_loss_j": acc["motor_loss_j"],
+        "wiring_loss_j": acc["wiring_loss_j"],
+        "cell_ohmic_loss_j": acc["cell_ohmic_loss_j"],
+        "cell_rc_loss_j": acc["cell_rc_loss_j"],
+        "cell_rc_stored_j": acc["cell_rc_stored_j"],
+    }
+    total = sum(terms.values())
+    return {
+        "chemical_released_j": released,
+        **terms,
+        "accounted_j": total,
+        "residual_j": released - total,
+        "residual_rel": (released - total) / released if released else 0.0,
+    }
+
+
+def efficiency_chain(run: RawRun) -> Dict[str, float]:
+    """Eq. (18) as realised on the run: battery, motor+drive and gear efficiencies of the net flows."""
+    acc = run.accumulators
+    released = energy_balance(run)["chemical_released_j"]
+
+    def ratio(out, inp):
+        return out / inp if inp > 0 else float("nan")
+
+    chain = {
+        "eta_battery": ratio(acc["terminal_j"], released),
+        "eta_motor_drive": ratio(acc["shaft_j"], acc["terminal_j"]),
+        "eta_gear": ratio(acc["wheel_j"], acc["shaft_j"]),
+    }
+    chain["eta_total"] = chain["eta_battery"] * chain["eta_motor_drive"] * chain["eta_gear"]
+    return chain
+
+
+def summary(run: RawRun, df: pd.DataFrame) -> Dict[str, object]:
+    """Headline figures of a run (all plain floats/ints/strings, JSON-ready)."""
+    acc = run.accumulators
+    err = df["speed_ref_kmh"].to_numpy() - df["velocity_kmh"].to_numpy()
+    energy_kwh = acc["terminal_j"] / J_PER_KWH
+    distance_km = float(df["distance_km"].iloc[-1])
+    range_energy = df["range_energy_km"].dropna()
+    balance = energy_balance(run)
+    soc0 = float(df["soc"].iloc[0])
+    soc1 = float(df["soc"].iloc[-1])
+    out = {
+        "duration_s": float(df["time_s"].iloc[-1]),
+        "steps": run.steps,
+        "cutoff": run.cutoff,
+        "energy_kwh": energy_kwh,
+        "energy_traction_kwh": acc["traction_j"] / J_PER_KWH,
+        "energy_regen_kwh": acc["regen_j"] / J_PER_KWH,
+        "charge_ah": acc["charge_c"] / 3600.0,
+        "distance_km": distance_km,
+        "specific_energy_wh_per_km": energy_kwh * 1000.0 / distance_km if distance_km > 0 else float("nan"),
+        "soc_initial": soc0,
+        "soc_final": soc1,
+        "soc_drop_charge_ah": (soc0 - soc1) * battery.pack_capacity_ah(run.pack),
+        "range_linear_km_initial": float(df["soc_range_km"].iloc[0]),
+        "range_linear_km_final": float(df["soc_range_km"].iloc[-1]),
+        "range_energy_km_final": float(range_energy.iloc[-1]) if len(range_energy) else float("nan"),
+        "speed_error_rms_kmh": float(np.sqrt(np.mean(err**2))),
+        "speed_error_max_kmh": float(np.max(np.abs(err))),
+        "speed_undershoot_max_kmh": float(max(0.0, err.max())),
+        "pack_voltage_min_v": float(df["voltage_v"].min()),
+        "pack_voltage_max_v": float(df["voltage_v"].max()),
+        "pack_current_max_a": float(df["current_a"].max()),
+        "pack_current_min_a": float(df["current_a"].min()),
+        "cell_voltage_min_v": float(df["cell_voltage_min_v"].min()),
+        "motor_torque_max_nm": float(df["motor_torque_nm"].max()),
+        "motor_torque_min_nm": float(df["motor_torque_nm"].min()),
+        "velocity_max_kmh": float(df["velocity_kmh"].max()),
+        "derated_s": acc["derated_s"],
+        "regen_limited_s": acc["regen_limited_s"],
+    }
+    out.update({f"balance_{k}": v for k, v in balance.items()})
+    out.update(efficiency_chain(run))
+    return out

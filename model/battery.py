@@ -1,0 +1,402 @@
+"""Hierarchical battery pack of first-order Thevenin cells, Eq. (8) to (12).
+
+Topology: ``modules_in_series`` modules in series, each ``cells_in_series``
+parallel groups in series, each group ``cells_in_parallel`` cells. Internally
+the pack is an array of shape (series groups, cells per group): every cell
+keeps its own SOC, RC voltage and charge throughput.
+
+Within one time step the cell current is held constant (zero-order hold), so
+the RC branch of Eq. (9) is integrated exactly and its step-average voltage is
+linear in the current. Each cell is then a Thevenin source (E_j, r_j) for the
+step; the cells of a group share its terminal voltage (Norton sum), the groups
+add in series with the wiring resistance (Eq. 12), and the current that
+delivers a given terminal power is the root of a quadratic: no iteration.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from .config import BatteryConfig
+
+LIMIT_NONE = 0
+LIMIT_VOLTAGE = 1
+LIMIT_SOC = 2
+LIMIT_POWER = 3
+
+
+class PackParams(NamedTuple):
+    n_modules: int
+    groups_per_module: int
+    soc_bp: np.ndarray      # (K,) table breakpoints
+    ocv: np.ndarray         # (K,) V
+    r0: np.ndarray          # (K,) Ohm
+    r1: np.ndarray          # (K,) Ohm
+    tau: np.ndarray         # (K,) s
+    lines: np.ndarray       # (8, K-1) per table segment: intercept and slope in SOC of ocv, r0, r1, tau
+    capacity: np.ndarray    # (G, P) C, per cell
+    inv_capacity: np.ndarray    # (G, P) 1/C
+    group_capacity: np.ndarray  # (G,) C
+    r_scale: np.ndarray     # (G, P) resistance multiplier per cell
+    r_wire: float           # Ohm
+    v_min: float
+    v_max: float
+    soc_min: float
+    soc_regen_max: float
+    soc_guard: float        # SOC distance from a limit within which cell SOC bounds are checked
+
+
+class PackState(NamedTuple):
+    soc: np.ndarray         # (G, P)
+    v_rc: np.ndarray        # (G, P) V, Eq. (9)
+    throughput: np.ndarray  # (G, P) C, |i| integrated
+
+
+class StepCoefficients(NamedTuple):
+    """Per-cell Thevenin equivalent of the coming step, and per-group summaries (work arrays)."""
+    e: np.ndarray           # (G, P) V
+    inv_r: np.ndarray       # (G, P) S, 1/r of the cell's step equivalent
+    r0: np.ndarray          # (G, P) Ohm
+    r1: np.ndarray          # (G, P) Ohm
+    a: np.ndarray           # (G, P) exp(-dt/tau)
+    tau: np.ndarray         # (G, P) s
+    ocv: np.ndarray         # (G, P) V
+    i: np.ndarray           # (G, P) A, cell current of the step (written by advance)
+    e_group: np.ndarray     # (G,) V
+    r_group: np.ndarray     # (G,) Ohm
+    v_group: np.ndarray     # (G,) V, group terminal voltage of the step (written by advance)
+    soc_group: np.ndarray   # (G,) capacity-weighted SOC after the step (written by advance)
+    soc_low: np.ndarray     # (G,) lowest cell SOC after the step (written by advance)
+    soc_high: np.ndarray    # (G,) highest cell SOC after the step (written by advance)
+
+
+def params(c: BatteryConfig, dt_max: float) -> PackParams:
+    """Pack parameters for steps of at most dt_max seconds."""
+    g = c.modules_in_series * c.cells_in_series
+    shape = (g, c.cells_in_parallel)
+    rng = np.random.default_rng(c.spread.seed)
+    # Draw in a fixed order so that one spread does not change with another.
+    cap_scale = 1.0 + c.spread.capacity_rel_std * rng.standard_normal(shape)
+    r_scale = 1.0 + c.spread.resistance_rel_std * rng.standard_normal(shape)
+    cell = c.cell
+    capacity = np.clip(cap_scale, 0.5, 1.5) * cell.capacity_ah * 3600.0
+    # No cell can carry more than what its ohmic resistance allows between the
+    # voltage limits and the OCV table (x4 for the RC voltage and margin); in
+    # one step that moves its SOC by at most soc_guard, so further from a SOC
+    # limit than this the per-cell SOC bounds cannot bind and are skipped.
+    r0_min = min(cell.r0_ohm) * float(np.min(np.clip(r_scale, 0.5, 1.5)))
+    swing = max(max(cell.ocv_v) - c.cell_voltage_min_v, c.cell_voltage_max_v - min(cell.ocv_v), 0.1)
+    soc_guard = 4.0 * swing / r0_min * dt_max / float(capacity.min())
+    return PackParams(
+        n_modules=c.modules_in_series,
+        groups_per_module=c.cells_in_series,
+        soc_bp=np.asarray(cell.soc, float),
+        ocv=np.asarray(cell.ocv_v, float),
+        r0=np.asarray(cell.r0_ohm, float),
+        r1=np.asarray(cell.r1_ohm, float),
+        tau=np.asarray(cell.tau1_s, float),
+        lines=_segment_lines(cell),
+        capacity=capacity,
+        inv_capacity=1.0 / capacity,
+        group_capacity=capacity.sum(axis=1),
+        r_scale=np.clip(r_scale, 0.5, 1.5),
+        r_wire=c.wiring_resistance_ohm,
+        v_min=c.cell_voltage_min_v,
+        v_max=c.cell_voltage_max_v,
+        soc_min=c.soc_min,
+        soc_regen_max=c.soc_regen_max,
+        soc_guard=soc_guard,
+    )
+
+
+def _segment_lines(cell) -> np.ndarray:
+    """Each table as intercept + slope * SOC per segment: the same linear
+    interpolation, at two flops per value in the cell loop."""
+    soc = np.asarray(cell.soc, float)
+    rows = []
+    for table in (cell.ocv_v, cell.r0_ohm, cell.r1_ohm, cell.tau1_s):
+        t = np.asarray(table, float)
+        slope = np.diff(t) / np.diff(soc)
+        rows += [t[:-1] - slope * soc[:-1], slope]
+    return np.ascontiguousarray(rows)
+
+
+def initial_state(c: BatteryConfig, p: PackParams) -> PackState:
+    rng = np.random.default_rng(c.spread.seed + 1)
+    soc = c.soc_initial + c.spread.soc_std * rng.standard_normal(p.capacity.shape)
+    return PackState(
+        soc=np.clip(soc, 0.0, 1.0),
+        v_rc=np.zeros(p.capacity.shape),
+        throughput=np.zeros(p.capacity.shape),
+    )
+
+
+def work_arrays(p: PackParams) -> StepCoefficients:
+    shape = p.capacity.shape
+    cells = [np.zeros(shape) for _ in range(8)]
+    groups = [np.zeros(shape[0]) for _ in range(6)]
+    return StepCoefficients(*cells, *groups)
+
+
+# --------------------------------------------------------------------------
+# closed forms on the pack as a whole (analytics and tests)
+
+
+def cell_ocv(soc, p: PackParams):
+    """Eq. (10): V0(SOC) by linear interpolation of the table."""
+    return np.interp(soc, p.soc_bp, p.ocv)
+
+
+def ocv_integral(soc, p: PackParams):
+    """int_0^soc V0(s) ds (V), exact for the piecewise-linear table."""
+    soc = np.asarray(soc, float)
+    seg = np.diff(p.soc_bp) * 0.5 * (p.ocv[1:] + p.ocv[:-1])
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    k = np.clip(np.searchsorted(p.soc_bp, soc, side="right") - 1, 0, len(p.soc_bp) - 2)
+    v = np.interp(soc, p.soc_bp, p.ocv)
+    return cum[k] + (soc - p.soc_bp[k]) * 0.5 * (p.ocv[k] + v)
+
+
+def chemical_energy(soc: np.ndarray, p: PackParams) -> float:
+    """Energy (J) the cells hold above SOC 0: sum over cells of Q_j * int_0^soc V0."""
+    return float(np.sum(p.capacity * ocv_integral(soc, p)))
+
+
+def series_groups(p: PackParams) -> int:
+    return p.n_modules * p.groups_per_module
+
+
+def pack_capacity_ah(p: PackParams) -> float:
+    """Mean capacity of a series group (80 Ah for 16 cells of 5 Ah)."""
+    return float(p.group_capacity.mean() / 3600.0)
+
+
+def pack_soc(soc: np.ndarray, p: PackParams) -> float:
+    return float(np.sum(soc * p.capacity) / np.sum(p.capacity))
+
+
+# --------------------------------------------------------------------------
+# the step, compiled
+
+
+@njit(cache=True, inline="always")
+def _expm1_ratio(x):
+    """(exp(-x), (1 - exp(-x))/x) for x = dt/tau > 0.
+
+    For the small x of a 0.1 s step (dt/tau < 0.01) the Taylor series is exact
+    to double precision and several times cheaper than exp and a division.
+    """
+    if x < 0.01:
+        g = 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0 - x / 720.0))))
+        return 1.0 - x * g, g
+    a = math.exp(-x)
+    return a, (1.0 - a) / x
+
+
+@njit(cache=True, inline="always", fastmath=True, error_model="numpy")
+def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
+    """Write cell (g, j)'s Thevenin equivalent for a step of dt into w; return (E_j, 1/r_j).
+
+    Eq. (8) with the RC voltage of Eq. (9) averaged over the step, so that
+    the cell voltage is E_j - r_j i for a constant cell current i.
+    """
+    k = 0  # table segment, counted without branches
+    for b in range(1, soc_bp.size - 1):
+        k += s > soc_bp[b]
+    ocv = lines[0, k] + lines[1, k] * s                  # Eq. (10)
+    r0 = scale * (lines[2, k] + lines[3, k] * s)
+    r1 = scale * (lines[4, k] + lines[5, k] * s)
+    tau = lines[6, k] + lines[7, k] * s
+    a, gamma = _expm1_ratio(dt / tau)  # gamma: step-average of the free RC decay
+    e = ocv - gamma * v_rc
+    inv_r = 1.0 / (r0 + r1 * (1.0 - gamma))
+    w.e[g, j] = e
+    w.inv_r[g, j] = inv_r
+    w.r0[g, j] = r0
+    w.r1[g, j] = r1
+    w.a[g, j] = a
+    w.tau[g, j] = tau
+    w.ocv[g, j] = ocv
+    return e, inv_r
+
+
+@njit(cache=True, fastmath=True, error_model="numpy")
+def thevenin(state, p, dt, w):
+    """Fill w with each cell's and group's equivalent for the first step.
+
+    Returns (E_pack, r_pack, pack SOC). Later steps get theirs from advance().
+    """
+    soc_a, vrc_a, r_scale, capacity = state.soc, state.v_rc, p.r_scale, p.capacity
+    n_g, n_p = soc_a.shape
+    e_pack = 0.0
+    r_pack = p.r_wire
+    qs = 0.0
+    q = 0.0
+    for g in range(n_g):
+        conductance = 0.0
+        current_sum = 0.0
+        for j in range(n_p):
+            s = soc_a[g, j]
+            e, inv_r = _equivalent(s, vrc_a[g, j], r_scale[g, j], p.soc_bp, p.lines, dt, w, g, j)
+            conductance += inv_r
+            current_sum += e * inv_r
+            qs += s * capacity[g, j]
+            q += capacity[g, j]
+        w.r_group[g] = 1.0 / conductance
+        w.e_group[g] = current_sum / conductance
+        e_pack += w.e_group[g]
+        r_pack += w.r_group[g]
+    return e_pack, r_pack, qs / q
+
+
+@njit(cache=True)
+def current_for_power(power, e_pack, r_pack):
+    """Eq. (12)-(13): I with (E - r I) I = P; the smaller root, in a form stable as P -> 0.
+
+    A power above the pack's maximum E^2/4r returns the current of that maximum.
+    """
+    disc = e_pack * e_pack - 4.0 * r_pack * power
+    if disc <= 0.0:
+        return e_pack / (2.0 * r_pack)
+    return 2.0 * power / (e_pack + math.sqrt(disc))
+
+
+@njit(cache=True)
+def current_limits(state, p, dt, w, e_pack, r_pack, regen_allowed):
+    """Range [i_min, i_max] of pack current the cells allow this step, and why i_max binds.
+
+    Discharge: no cell below v_min or soc_min; charge: none above v_max or SOC 1.
+    A cell's current is i_j = (E_j - E_g)/r_j + (r_g/r_j) I, so each cell bound
+    is a bound on I. The per-cell SOC bounds are only evaluated for a group
+    with a cell within soc_guard of a SOC limit; elsewhere they cannot bind.
+    """
+    i_max = e_pack / (2.0 * r_pack)
+    why = LIMIT_POWER
+    i_min = -1e12 if regen_allowed else 0.0
+    n_g, n_p = state.soc.shape
+    for g in range(n_g):
+        eg = w.e_group[g]
+        rg = w.r_group[g]
+        iv = (eg - p.v_min) / rg
+        if iv < i_max:
+            i_max = iv
+            why = LIMIT_VOLTAGE
+        i_min = max(i_min, (eg - p.v_max) / rg)
+    for g in range(n_g):
+        if w.soc_low[g] > p.soc_min + p.soc_guard and w.soc_high[g] < 1.0 - p.soc_guard:
+            continue
+        eg = w.e_group[g]
+        rg = w.r_group[g]
+        for j in range(n_p):
+            offset = (w.e[g, j] - eg) * w.inv_r[g, j]
+            gain = rg * w.inv_r[g, j]
+            room_down = (state.soc[g, j] - p.soc_min) * p.capacity[g, j] / dt
+            room_up = (1.0 - state.soc[g, j]) * p.capacity[g, j] / dt
+            isoc = (room_down - offset) / gain
+            if isoc < i_max:
+                i_max = isoc
+                why = LIMIT_SOC
+            i_min = max(i_min, (-room_up - offset) / gain)
+    return min(i_min, 0.0), max(i_max, 0.0), why
+
+
+@njit(cache=True)
+def at_rest(state, p, w):
+    """Fill w's step outputs for an instant with no current (the t = 0 record)."""
+    n_g, n_p = state.soc.shape
+    for g in range(n_g):
+        w.v_group[g] = w.e_group[g]
+        qs = 0.0
+        q = 0.0
+        for j in range(n_p):
+            w.i[g, j] = 0.0
+            qs += state.soc[g, j] * p.capacity[g, j]
+            q += p.capacity[g, j]
+        w.soc_group[g] = qs / q
+        w.soc_low[g] = state.soc[g].min()
+        w.soc_high[g] = state.soc[g].max()
+
+
+@njit(cache=True, fastmath=True, error_model="numpy")
+def advance(state, p, dt, w, current, losses):
+    """Apply pack current for one step, then prepare every cell's equivalent for the next.
+
+    Returns (terminal voltage of this step, E_pack, r_pack, pack SOC for the
+    next step). Cell currents, group voltages and group SOC of the step are
+    left in w. losses[0..3] accumulate (J): cell ohmic R0 i^2, RC
+    dissipation int v_rc^2/R1, change of RC stored energy (1/2) C v_rc^2,
+    chemical energy released sum(OCV i) dt.
+
+    Advancing and preparing in one pass reads each cell's state once.
+    """
+    soc_a, vrc_a, thr_a, capacity = state.soc, state.v_rc, state.throughput, p.capacity
+    e_a, inv_r_a, r0_a, r1_a, a_a, tau_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.tau, w.ocv, w.i
+    inv_cap, r_scale, soc_bp, lines = p.inv_capacity, p.r_scale, p.soc_bp, p.lines
+    e_g, r_g, v_g = w.e_group, w.r_group, w.v_group
+    n_g, n_p = soc_a.shape
+    v_pack = -current * p.r_wire
+    e_next = 0.0
+    r_next = p.r_wire
+    qs_all = 0.0
+    q_all = 0.0
+    ohmic = 0.0
+    rc = 0.0
+    stored = 0.0
+    chem = 0.0
+    for g in range(n_g):
+        vg = e_g[g] - r_g[g] * current
+        v_g[g] = vg
+        v_pack += vg
+        qs = 0.0
+        q = 0.0
+        lo = 1e9
+        hi = -1e9
+        conductance = 0.0
+        current_sum = 0.0
+        for j in range(n_p):
+            i = (e_a[g, j] - vg) * inv_r_a[g, j]
+            i_a[g, j] = i
+            a = a_a[g, j]
+            tau = tau_a[g, j]
+            r1 = r1_a[g, j]
+            inv_r1 = 1.0 / r1
+            v0 = vrc_a[g, j]
+            v_inf = r1 * i
+            d = v0 - v_inf
+            v1 = v_inf + d * a                                   # Eq. (9), exact for constant i
+            # int_0^dt v_rc^2 dt for the exponential approach to v_inf
+            sq = v_inf * v_inf * dt + 2.0 * v_inf * d * tau * (1.0 - a) + d * d * 0.5 * tau * (1.0 - a * a)
+            ohmic += r0_a[g, j] * i * i * dt
+            rc += sq * inv_r1
+            stored += 0.5 * tau * inv_r1 * (v1 * v1 - v0 * v0)
+            chem += ocv_a[g, j] * i * dt
+            vrc_a[g, j] = v1
+            cap = capacity[g, j]
+            s = soc_a[g, j] - i * dt * inv_cap[g, j]            # Eq. (11)
+            soc_a[g, j] = s
+            thr_a[g, j] += abs(i) * dt
+            qs += s * cap
+            q += cap
+            lo = min(lo, s)
+            hi = max(hi, s)
+            e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
+            conductance += inv_r
+            current_sum += e * inv_r
+        w.soc_group[g] = qs / q
+        w.soc_low[g] = lo
+        w.soc_high[g] = hi
+        r_g[g] = 1.0 / conductance
+        e_g[g] = current_sum / conductance
+        e_next += e_g[g]
+        r_next += r_g[g]
+        qs_all += qs
+        q_all += q
+    losses[0] += ohmic
+    losses[1] += rc
+    losses[2] += stored
+    losses[3] += chem
+    return v_pack, e_next, r_next, qs_all / q_all

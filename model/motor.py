@@ -1,0 +1,126 @@
+"""Motor and drive: torque-speed envelope, Eq. (7), torque lag and losses.
+
+Two loss models:
+
+* ``constant``: the paper's overall efficiency (92 %): P_elec = P_mech/eta when
+  motoring and P_mech*eta when generating.
+* ``rated_point``: Simscape's system-level split, P_loss = k_c tau^2 + k_i w^2
+  + P_0, with the three terms set by the efficiency at one rated point. The
+  same loss is drawn in all four quadrants, so regeneration recovers
+  P_mech - P_loss.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from numba import njit
+
+from .config import MotorConfig
+
+RPM = 2.0 * math.pi / 60.0
+LOSS_CONSTANT = 0
+LOSS_RATED_POINT = 1
+
+
+class MotorParams(NamedTuple):
+    gear_ratio: float
+    torque_max: float       # Nm
+    power_max: float        # W, mechanical
+    speed_max: float        # rad/s
+    regen_power_max: float  # W, mechanical
+    lag: float              # s
+    loss_kind: int
+    efficiency: float       # constant model
+    k_copper: float         # W/Nm^2
+    k_iron: float           # W/(rad/s)^2
+    loss_fixed: float       # W
+
+
+def params(c: MotorConfig) -> MotorParams:
+    k_cu = k_fe = p0 = 0.0
+    kind = LOSS_CONSTANT if c.loss_model == "constant" else LOSS_RATED_POINT
+    if kind == LOSS_RATED_POINT:
+        r = c.rated
+        w = r.speed_rpm * RPM
+        loss = r.torque_nm * w * (1.0 / r.efficiency - 1.0)
+        p0 = r.fixed_loss_fraction * loss
+        k_fe = r.iron_loss_fraction * loss / w**2
+        k_cu = max(0.0, 1.0 - r.fixed_loss_fraction - r.iron_loss_fraction) * loss / r.torque_nm**2
+    return MotorParams(
+        gear_ratio=c.gear_ratio,
+        torque_max=c.torque_max_nm,
+        power_max=c.power_max_w,
+        speed_max=c.speed_max_rpm * RPM,
+        regen_power_max=c.regen_power_max_w,
+        lag=c.torque_time_constant_s,
+        loss_kind=kind,
+        efficiency=c.efficiency,
+        k_copper=k_cu,
+        k_iron=k_fe,
+        loss_fixed=p0,
+    )
+
+
+def crossover_speed(p: MotorParams) -> float:
+    """omega_c = P_max / tau_max, Section IV-G (106.04 rad/s)."""
+    return p.power_max / p.torque_max
+
+
+@njit(cache=True)
+def torque_limit_motoring(omega, p):
+    """Eq. (7): min(tau_max, P_max/omega), and nothing beyond the speed limit."""
+    if omega >= p.speed_max:
+        return 0.0
+    if omega * p.torque_max > p.power_max:
+        return p.power_max / omega
+    return p.torque_max
+
+
+@njit(cache=True)
+def torque_limit_generating(omega, p):
+    """Largest braking torque magnitude: tau_max, capped by the regen power."""
+    if omega * p.torque_max > p.regen_power_max:
+        return p.regen_power_max / omega
+    return p.torque_max
+
+
+@njit(cache=True)
+def electrical_power(torque, omega, p):
+    """DC power drawn by motor and drive (negative when regenerating)."""
+    mech = torque * omega
+    if p.loss_kind == LOSS_CONSTANT:
+        return mech / p.efficiency if mech >= 0.0 else mech * p.efficiency
+    return mech + p.k_copper * torque * torque + p.k_iron * omega * omega + p.loss_fixed
+
+
+@njit(cache=True)
+def torque_for_power(power, omega, torque_sign, p):
+    """The torque (of sign torque_sign) at which the drive draws `power`.
+
+    Used when the pack cannot supply (or absorb) what the torque asks, so the
+    torque is derated to what the pack gives. Closed form: linear for the
+    constant model, a quadratic in tau for the loss model.
+    """
+    if p.loss_kind == LOSS_CONSTANT:
+        if omega <= 0.0:
+            return 0.0
+        mech = power * p.efficiency if power >= 0.0 else power / p.efficiency
+        return mech / omega
+    c = p.k_iron * omega * omega + p.loss_fixed - power  # k_c t^2 + w t + c = 0
+    if p.k_copper <= 0.0:
+        return -c / omega if omega > 0.0 else 0.0
+    disc = omega * omega - 4.0 * p.k_copper * c
+    if disc < 0.0:  # beyond the best the drive can do: the extremum of the parabola
+        return -omega / (2.0 * p.k_copper)
+    root = math.sqrt(disc)
+    t = (-omega + root) / (2.0 * p.k_copper) if torque_sign >= 0.0 else (-omega - root) / (2.0 * p.k_copper)
+    if t * torque_sign < 0.0:  # the demand is below the drive's standing losses
+        return 0.0
+    return t
+
+
+def loss_power(torque: float, omega: float, p: MotorParams) -> float:
+    """Power lost in motor and drive at a torque and speed (W, >= 0)."""
+    return electrical_power(torque, omega, p) - torque * omega

@@ -1,0 +1,102 @@
+"""Longitudinal vehicle dynamics, Eq. (1) to (6).
+
+The force laws are scalar functions compiled with numba so that the time loop
+(:mod:`model.simulate`) and the analytic studies share one implementation.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from numba import njit
+from scipy.optimize import brentq
+
+from .config import VehicleConfig
+
+
+class VehicleParams(NamedTuple):
+    mass: float              # kg
+    wheel_radius: float      # m
+    half_rho_cd_a: float     # kg/m, 0.5 * rho_a * C_D * A_f of Eq. (3)
+    wind_speed: float        # m/s
+    rolling_coeff: float     # mu_r
+    gravity: float           # m/s^2
+    eta_transmission: float
+
+
+def params(c: VehicleConfig) -> VehicleParams:
+    return VehicleParams(
+        mass=c.mass_kg,
+        wheel_radius=c.tire_radius_m,
+        half_rho_cd_a=0.5 * c.air_density_kg_m3 * c.drag_coefficient * c.frontal_area_m2,
+        wind_speed=c.wind_speed_mps,
+        rolling_coeff=c.rolling_resistance,
+        gravity=c.gravity_m_s2,
+        eta_transmission=c.transmission_efficiency,
+    )
+
+
+@njit(cache=True)
+def tractive_force(torque_nm, gear_ratio, p):
+    """Wheel force from motor torque, Eq. (2).
+
+    In regeneration the power flows the other way through the gear, so the
+    wheel must supply tau*G/r_w/eta_t for the motor to receive tau.
+    """
+    if torque_nm >= 0.0:
+        return torque_nm * gear_ratio * p.eta_transmission / p.wheel_radius
+    return torque_nm * gear_ratio / (p.eta_transmission * p.wheel_radius)
+
+
+@njit(cache=True)
+def motor_torque_for_force(force_n, gear_ratio, p):
+    """Inverse of :func:`tractive_force`."""
+    if force_n >= 0.0:
+        return force_n * p.wheel_radius / (gear_ratio * p.eta_transmission)
+    return force_n * p.wheel_radius * p.eta_transmission / gear_ratio
+
+
+@njit(cache=True)
+def aero_force(speed_mps, p):
+    """Eq. (3); signed so that a tail wind faster than the vehicle pushes."""
+    rel = speed_mps - p.wind_speed
+    return p.half_rho_cd_a * rel * abs(rel)
+
+
+@njit(cache=True)
+def rolling_force(grade_rad, p):
+    """Eq. (4): magnitude while the wheels roll."""
+    return p.rolling_coeff * p.mass * p.gravity * math.cos(grade_rad)
+
+
+@njit(cache=True)
+def grade_force(grade_rad, p):
+    """Eq. (5)."""
+    return p.mass * p.gravity * math.sin(grade_rad)
+
+
+@njit(cache=True)
+def motor_speed(speed_mps, gear_ratio, p):
+    """Eq. (6) solved for omega_m."""
+    return speed_mps * gear_ratio / p.wheel_radius
+
+
+def road_load(speed_mps: float, grade_rad: float, p: VehicleParams) -> float:
+    """Steady resistance F_aero + F_roll + F_grade at a speed > 0."""
+    return aero_force(speed_mps, p) + rolling_force(grade_rad, p) + grade_force(grade_rad, p)
+
+
+def top_speed_mps(wheel_force_max, p: VehicleParams, grade_rad: float = 0.0, speed_cap_mps: float = 200.0) -> float:
+    """Steady-state top speed: where the available wheel force meets the road load.
+
+    wheel_force_max(v) is the largest tractive force at speed v (the motor
+    envelope through the gear). Returns speed_cap_mps if the force never falls
+    below the road load before it, and 0 if the vehicle cannot move off.
+    """
+    surplus = lambda v: wheel_force_max(v) - road_load(v, grade_rad, p)  # noqa: E731
+    if surplus(1e-6) <= 0:
+        return 0.0
+    if surplus(speed_cap_mps) >= 0:
+        return speed_cap_mps
+    return brentq(surplus, 1e-6, speed_cap_mps, xtol=1e-10)
