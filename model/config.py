@@ -65,6 +65,7 @@ class MotorConfig:
     torque_max_nm: float = _f(79.22, "tau_max, Eq. (7)", gt=0)
     power_max_w: float = _f(8400.0, "P_max, Eq. (7)", gt=0)
     speed_max_rpm: float = _f(4500.0, "motor speed limit", gt=0)
+    speed_limit_band_rpm: float = _f(100.0, "torque tapers to zero over this band below the limit", gt=0)
     regen_power_max_w: float = _f(8400.0, "largest mechanical power taken back in regeneration", ge=0)
     torque_time_constant_s: float = _f(0.02, "first-order lag of the torque loop", ge=0)
     loss_model: str = _f("constant", "constant | rated_point", choices=("constant", "rated_point"))
@@ -122,6 +123,7 @@ class BatteryConfig:
 
 @dataclass
 class GradeProfileConfig:
+    """Grade against distance, interpolated linearly and held past the ends; empty = not used."""
     distance_m: List[float] = _f([], "distance breakpoints, increasing")
     grade_deg: List[float] = _f([], "road grade at each breakpoint")
 
@@ -136,8 +138,8 @@ class CycleConfig:
     mat_speed_unit: str = _f("kmh", "speed unit in the .mat file", choices=("kmh", "mps", "mph"))
     sample_dt_s: float = _f(0.1, "resampling step of the reference", gt=0)
     repeat: bool = _f(True, "repeat the cycle when the run is longer")
-    grade_deg: float = _f(0.0, "constant road grade (ignored when grade_profile is set)", gt=-45, lt=45)
-    grade_profile: Optional[GradeProfileConfig] = _f(None, "grade against distance")
+    grade_deg: float = _f(0.0, "constant road grade (unless grade_profile is given)", gt=-45, lt=45)
+    grade_profile: GradeProfileConfig = field(default_factory=GradeProfileConfig)
 
 
 @dataclass
@@ -244,10 +246,10 @@ def _check_cycle(cycle: CycleConfig) -> None:
     elif not cycle.path:
         raise ConfigError(f"cycle.path={cycle.path!r}: expected a file path for cycle.source={cycle.source}")
     gp = cycle.grade_profile
-    if gp is not None:
-        if len(gp.distance_m) == 0 or len(gp.distance_m) != len(gp.grade_deg):
+    if gp.distance_m or gp.grade_deg:
+        if len(gp.distance_m) != len(gp.grade_deg):
             raise ConfigError(
-                "cycle.grade_profile: expected distance_m and grade_deg of equal, non-zero length, "
+                "cycle.grade_profile: expected distance_m and grade_deg of equal length, "
                 f"got {len(gp.distance_m)} and {len(gp.grade_deg)}"
             )
         _increasing(gp.distance_m, "cycle.grade_profile.distance_m")

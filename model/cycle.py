@@ -146,6 +146,6 @@ def from_config(c: CycleConfig) -> DriveCycle:
 
 def grade_table(c: CycleConfig) -> tuple[np.ndarray, np.ndarray]:
     """(distance_m, grade_rad) breakpoints; a constant grade is a one-point table."""
-    if c.grade_profile is None:
+    if not c.grade_profile.distance_m:
         return np.array([0.0]), np.array([np.deg2rad(c.grade_deg)])
     return (np.asarray(c.grade_profile.distance_m, float), np.deg2rad(np.asarray(c.grade_profile.grade_deg, float)))

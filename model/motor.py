@@ -29,6 +29,7 @@ class MotorParams(NamedTuple):
     torque_max: float       # Nm
     power_max: float        # W, mechanical
     speed_max: float        # rad/s
+    speed_band: float       # rad/s, torque tapers to zero over this band below speed_max
     regen_power_max: float  # W, mechanical
     lag: float              # s
     loss_kind: int
@@ -53,6 +54,7 @@ def params(c: MotorConfig) -> MotorParams:
         torque_max=c.torque_max_nm,
         power_max=c.power_max_w,
         speed_max=c.speed_max_rpm * RPM,
+        speed_band=min(c.speed_limit_band_rpm, c.speed_max_rpm) * RPM,
         regen_power_max=c.regen_power_max_w,
         lag=c.torque_time_constant_s,
         loss_kind=kind,
@@ -70,12 +72,18 @@ def crossover_speed(p: MotorParams) -> float:
 
 @njit(cache=True)
 def torque_limit_motoring(omega, p):
-    """Eq. (7): min(tau_max, P_max/omega), and nothing beyond the speed limit."""
+    """Eq. (7): min(tau_max, P_max/omega), tapering to zero at the speed limit.
+
+    The taper stands for the drive's speed limiter; a step to zero torque
+    would make a fixed-step simulation chatter across the limit.
+    """
     if omega >= p.speed_max:
         return 0.0
-    if omega * p.torque_max > p.power_max:
-        return p.power_max / omega
-    return p.torque_max
+    t = p.power_max / omega if omega * p.torque_max > p.power_max else p.torque_max
+    start = p.speed_max - p.speed_band
+    if omega > start:
+        t *= (p.speed_max - omega) / p.speed_band
+    return t
 
 
 @njit(cache=True)
@@ -112,10 +120,11 @@ def torque_for_power(power, omega, torque_sign, p):
     if p.k_copper <= 0.0:
         return -c / omega if omega > 0.0 else 0.0
     disc = omega * omega - 4.0 * p.k_copper * c
-    if disc < 0.0:  # beyond the best the drive can do: the extremum of the parabola
+    if disc < 0.0:  # beyond the most the drive can regenerate: the extremum of the parabola
         return -omega / (2.0 * p.k_copper)
-    root = math.sqrt(disc)
-    t = (-omega + root) / (2.0 * p.k_copper) if torque_sign >= 0.0 else (-omega - root) / (2.0 * p.k_copper)
+    # the root nearer zero torque (the other lies past the extremum), in a form
+    # that stays accurate when c -> 0
+    t = -2.0 * c / (omega + math.sqrt(disc))
     if t * torque_sign < 0.0:  # the demand is below the drive's standing losses
         return 0.0
     return t

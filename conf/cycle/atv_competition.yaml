@@ -21,4 +21,6 @@ breakpoints:   # [time_s, speed_kmh]
 sample_dt_s: 0.1
 repeat: true
 grade_deg: 0.0
-grade_profile: null
+grade_profile:       # grade against distance; empty lists = the constant grade_deg
+  distance_m: []
+  grade_deg: []

@@ -1,0 +1,56 @@
+"""The Hydra app writes Parquet and JSON that any pandas or DuckDB user can open."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT
+from model.io import read_metadata
+
+SUMMARY_KEYS = ["energy_kwh", "energy_traction_kwh", "energy_regen_kwh", "charge_ah", "distance_km",
+                "specific_energy_wh_per_km", "soc_initial", "soc_final", "range_linear_km_final",
+                "range_energy_km_final", "speed_error_rms_kmh", "speed_error_max_kmh", "pack_voltage_min_v",
+                "pack_current_max_a", "motor_torque_max_nm"]
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("app") / "run"
+    subprocess.run([sys.executable, "-m", "model", f"hydra.run.dir={out}", "sim.duration_s=120",
+                    "sim.record_cells=true", "sim.output_dt_s=1.0", "vehicle.mass_kg=285"],
+                   cwd=ROOT, check=True, capture_output=True, env={**os.environ, "PYTHONPATH": ROOT})
+    return out
+
+
+def test_app_writes_timeseries_with_units_in_column_names(run_dir):
+    ts = pd.read_parquet(run_dir / "timeseries.parquet")
+    assert len(ts) == 121
+    assert {"time_s", "velocity_kmh", "voltage_v", "current_a", "energy_kwh", "module_3_soc"} <= set(ts.columns)
+
+
+def test_app_stores_the_resolved_config_in_the_parquet_metadata(run_dir):
+    meta = read_metadata(str(run_dir / "timeseries.parquet"))
+    config = yaml.safe_load(meta["model.config"])
+    assert config["vehicle"]["mass_kg"] == 285.0
+    assert config["battery"]["cell"]["capacity_ah"] == 5.0
+
+
+def test_app_writes_the_summary_keys(run_dir):
+    summary = json.loads((run_dir / "summary.json").read_text())
+    assert set(SUMMARY_KEYS) <= set(summary)
+
+
+def test_app_writes_cell_states_on_request(run_dir):
+    cells = pd.read_parquet(run_dir / "cells.parquet")
+    assert len(cells) == 121 * 320
+    assert {"module", "group", "cell", "current_a", "voltage_v", "soc", "throughput_ah",
+            "group_voltage_v", "group_soc"} <= set(cells.columns)
+
+
+def test_app_leaves_no_temporary_files(run_dir):
+    assert not [p for p in os.listdir(run_dir) if p.startswith(".tmp-")]

@@ -1,0 +1,141 @@
+"""The pack against what is known exactly: closed forms at constant current."""
+
+import math
+
+import numpy as np
+import pytest
+
+import model
+from conftest import cfg
+from model import battery, to_config
+
+FLAT = ("battery.cell.r0_ohm=[0.01,0.01,0.01,0.01,0.01,0.01,0.01]",
+        "battery.cell.r1_ohm=[0.002,0.002,0.002,0.002,0.002,0.002,0.002]",
+        "battery.cell.tau1_s=[40,40,40,40,40,40,40]")
+ONE_CELL = ("battery.modules_in_series=1", "battery.cells_in_series=1", "battery.cells_in_parallel=1",
+            "battery.wiring_resistance_ohm=0")
+
+
+def pack(*overrides, dt=0.1):
+    c = to_config(cfg(*overrides)).battery
+    p = battery.params(c, dt)
+    return c, p, battery.initial_state(c, p), battery.work_arrays(p)
+
+
+def discharge(p, state, w, current, seconds, dt=0.1):
+    """Hold a pack current; return times and terminal voltages (step ends)."""
+    losses = np.zeros(4)
+    battery.thevenin(state, p, dt, w)
+    t, v = [], []
+    for n in range(int(round(seconds / dt))):
+        v_pack, *_ = battery.advance(state, p, dt, w, current, losses)
+        t.append((n + 1) * dt)
+        v.append(v_pack)
+    return np.array(t), np.array(v)
+
+
+def test_constant_current_cell_discharge_follows_the_closed_form():
+    _, p, state, w = pack(*ONE_CELL, *FLAT, "battery.soc_initial=0.8")
+    i = 5.0  # 1C
+    t, v = discharge(p, state, w, i, 600.0)
+    soc = 0.8 - i * t / (5.0 * 3600.0)                                      # Eq. (11)
+    assert state.soc[0, 0] == pytest.approx(soc[-1], abs=1e-12)
+    # the step's terminal voltage uses the step-average RC voltage and the OCV at the step start
+    t0 = t - 0.1
+    v_rc_avg = 0.002 * i * (1.0 - 40.0 / 0.1 * (np.exp(-t0 / 40.0) - np.exp(-t / 40.0)))
+    expected = battery.cell_ocv(soc + i * 0.1 / 18000.0, p) - 0.01 * i - v_rc_avg   # Eq. (8)
+    assert np.max(np.abs(v - expected)) < 1e-9
+
+
+def test_constant_current_pack_discharge_follows_the_closed_form():
+    c, p, state, w = pack(*FLAT, "battery.soc_initial=0.9")
+    i = 40.0
+    t, v = discharge(p, state, w, i, 300.0)
+    soc = 0.9 - i * t / (80.0 * 3600.0)
+    assert battery.pack_soc(state.soc, p) == pytest.approx(soc[-1], abs=1e-12)
+    i_cell = i / 16.0
+    v_rc_end = 0.002 * i_cell * (1.0 - math.exp(-t[-1] / 40.0))
+    v_cell_end = battery.cell_ocv(soc[-1], p) - 0.01 * i_cell - v_rc_end
+    # Eq. (12): the 20 series groups and the wiring resistance; within the O(dt) of the step average
+    assert v[-1] == pytest.approx(20 * v_cell_end - 0.05 * i, abs=2e-3)
+
+
+def test_rc_branch_step_response_is_exact():
+    _, p, state, w = pack(*ONE_CELL, *FLAT, "battery.soc_initial=0.5")
+    discharge(p, state, w, 10.0, 40.0)  # one time constant
+    assert state.v_rc[0, 0] == pytest.approx(0.002 * 10.0 * (1.0 - math.exp(-1.0)), rel=1e-12)
+
+
+def test_rc_branch_relaxes_after_the_current_stops():
+    _, p, state, w = pack(*ONE_CELL, *FLAT, "battery.soc_initial=0.5")
+    discharge(p, state, w, 10.0, 40.0)
+    v1 = state.v_rc[0, 0]
+    discharge(p, state, w, 0.0, 80.0)
+    assert state.v_rc[0, 0] == pytest.approx(v1 * math.exp(-2.0), rel=1e-12)
+
+
+@pytest.mark.parametrize("soc", [0.05, 0.3, 0.6, 0.95])
+def test_pack_ocv_is_modules_times_series_cells_times_cell_ocv(soc):
+    _, p, state, w = pack(f"battery.soc_initial={soc}")
+    e_pack, _, _ = battery.thevenin(state, p, 0.1, w)
+    assert e_pack == pytest.approx(5 * 4 * battery.cell_ocv(soc, p), rel=1e-12)
+
+
+def test_pack_current_delivers_the_asked_power():
+    _, p, state, w = pack()
+    e, r, _ = battery.thevenin(state, p, 0.1, w)
+    for power in (-3000.0, 0.0, 50.0, 8000.0):
+        i = battery.current_for_power(power, e, r)
+        assert (e - r * i) * i == pytest.approx(power, abs=1e-7)
+
+
+def test_pack_resistance_is_groups_in_series_plus_wiring():
+    _, p, state, w = pack(*FLAT)
+    _, r, _ = battery.thevenin(state, p, 0.1, w)
+    gamma = (1 - math.exp(-0.1 / 40)) * 40 / 0.1
+    r_cell = 0.01 + 0.002 * (1 - gamma)
+    assert r == pytest.approx(20 * r_cell / 16 + 0.05, rel=1e-12)
+
+
+def test_parallel_cells_share_current_by_their_own_resistance():
+    _, p, state, w = pack(*FLAT, "battery.spread.resistance_rel_std=0.1", "battery.spread.seed=3")
+    e, r, _ = battery.thevenin(state, p, 0.1, w)
+    battery.advance(state, p, 0.1, w, 80.0, np.zeros(4))
+    i = w.i[0]
+    assert i.sum() == pytest.approx(80.0, rel=1e-12)
+    # same OCV and RC state: currents inversely proportional to each cell's resistance
+    assert np.allclose(i * p.r_scale[0], i[0] * p.r_scale[0, 0], rtol=1e-9)
+    assert i.std() > 0.0
+
+
+def test_cell_spread_is_seeded_and_off_by_default():
+    _, p0, s0, _ = pack()
+    assert np.all(p0.capacity == p0.capacity[0, 0]) and np.all(s0.soc == s0.soc[0, 0])
+    spread = ("battery.spread.capacity_rel_std=0.02", "battery.spread.soc_std=0.01")
+    _, pa, sa, _ = pack(*spread, "battery.spread.seed=7")
+    _, pb, sb, _ = pack(*spread, "battery.spread.seed=7")
+    _, pc, _, _ = pack(*spread, "battery.spread.seed=8")
+    assert np.array_equal(pa.capacity, pb.capacity) and np.array_equal(sa.soc, sb.soc)
+    assert not np.array_equal(pa.capacity, pc.capacity)
+
+
+def test_every_cell_keeps_its_own_state_under_spread():
+    res = model.simulate(cfg("battery.spread.capacity_rel_std=0.03", "battery.spread.soc_std=0.005",
+                             "sim.duration_s=200", "sim.record_cells=true", "sim.output_dt_s=1.0"))
+    cells = res.cells
+    last = cells[cells.time_s == cells.time_s.max()]
+    assert len(last) == 320
+    assert last.soc.nunique() == 320
+    # the cells of a group share its voltage; their currents add to the pack current
+    group = last[(last.module == 1) & (last.group == 1)]
+    assert group.voltage_v.nunique() == 1
+    i_pack = res.timeseries.current_a.iloc[-1]
+    assert group.current_a.sum() == pytest.approx(i_pack, rel=1e-9, abs=1e-9)
+
+
+def test_ocv_integral_is_exact_for_the_piecewise_linear_table():
+    _, p, _, _ = pack()
+    s = np.linspace(0, 1, 200001)
+    v = battery.cell_ocv(s, p)
+    numeric = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(s))])
+    assert np.allclose(battery.ocv_integral(s, p), numeric, atol=1e-9)

@@ -1,0 +1,67 @@
+import pytest
+
+from conftest import cfg
+from model import motor, to_config
+
+
+@pytest.fixture(scope="module")
+def mp():
+    return motor.params(to_config(cfg()).motor)
+
+
+@pytest.fixture(scope="module")
+def lossy():
+    return motor.params(to_config(cfg("motor=pmsm_8p4kw_losses")).motor)
+
+
+def test_power_limit_crossover_is_106_04_rad_s(mp):
+    # 8400 / 79.22 = 106.034 rad/s; the paper prints 106.04
+    assert motor.crossover_speed(mp) == pytest.approx(106.04, abs=0.01)
+
+
+def test_torque_is_flat_below_the_crossover(mp):
+    assert motor.torque_limit_motoring(50.0, mp) == pytest.approx(79.22)
+
+
+def test_torque_falls_as_power_over_speed_above_the_crossover(mp):
+    assert motor.torque_limit_motoring(200.0, mp) == pytest.approx(8400.0 / 200.0)
+
+
+def test_no_motoring_torque_beyond_the_speed_limit(mp):
+    assert motor.torque_limit_motoring(mp.speed_max + 1.0, mp) == 0.0
+
+
+def test_constant_efficiency_divides_when_motoring_and_multiplies_when_generating(mp):
+    assert motor.electrical_power(20.0, 100.0, mp) == pytest.approx(2000.0 / 0.92)
+    assert motor.electrical_power(-20.0, 100.0, mp) == pytest.approx(-2000.0 * 0.92)
+
+
+def test_rated_point_loss_model_gives_the_rated_efficiency(lossy):
+    r = to_config(cfg("motor=pmsm_8p4kw_losses")).motor.rated
+    w = r.speed_rpm * motor.RPM
+    p_mech = r.torque_nm * w
+    assert p_mech / motor.electrical_power(r.torque_nm, w, lossy) == pytest.approx(r.efficiency)
+
+
+def test_rated_point_losses_split_as_configured(lossy):
+    r = to_config(cfg("motor=pmsm_8p4kw_losses")).motor.rated
+    w = r.speed_rpm * motor.RPM
+    total = motor.loss_power(r.torque_nm, w, lossy)
+    assert lossy.k_iron * w**2 == pytest.approx(r.iron_loss_fraction * total)
+    assert lossy.loss_fixed == pytest.approx(r.fixed_loss_fraction * total)
+
+
+def test_loss_model_regeneration_recovers_mechanical_power_less_the_loss(lossy):
+    tau, w = -15.0, 300.0
+    p = motor.electrical_power(tau, w, lossy)
+    assert p == pytest.approx(tau * w + motor.loss_power(tau, w, lossy))
+    assert -p < -tau * w
+
+
+@pytest.mark.parametrize("torque", [30.0, 5.0, -5.0, -30.0])
+@pytest.mark.parametrize("which", ["mp", "lossy"])
+def test_torque_for_power_inverts_electrical_power(torque, which, request):
+    p = request.getfixturevalue(which)
+    w = 250.0
+    power = motor.electrical_power(torque, w, p)
+    assert motor.torque_for_power(power, w, 1.0 if torque > 0 else -1.0, p) == pytest.approx(torque)

@@ -1,0 +1,101 @@
+"""The paper's 1000 s run: conservation, Coulomb counting, convergence, tracking."""
+
+import numpy as np
+import pytest
+
+import model
+from conftest import cfg
+
+PORTS = ["velocity_kmh", "motor_speed_rpm", "soc", "soc_range_km", "current_a", "voltage_v",
+         "distance_km", "motor_torque_nm", "energy_kwh"]
+
+
+def test_reference_run_covers_1000_s_at_0_1_s(reference):
+    ts = reference.timeseries
+    assert len(ts) == 10001
+    assert ts.time_s.iloc[-1] == pytest.approx(1000.0)
+
+
+def test_timeseries_carries_the_nine_ports_right_after_time(reference):
+    assert list(reference.timeseries.columns[:10]) == ["time_s"] + PORTS
+
+
+def test_timeseries_carries_reference_power_range_and_modules(reference):
+    cols = set(reference.timeseries.columns)
+    assert {"speed_ref_kmh", "power_w", "range_energy_km"} <= cols
+    for m in range(1, 6):
+        assert {f"module_{m}_soc", f"module_{m}_voltage_v", f"module_{m}_current_a"} <= cols
+
+
+def test_module_voltages_add_up_to_the_pack_voltage_less_wiring(reference):
+    ts = reference.timeseries
+    modules = sum(ts[f"module_{m}_voltage_v"] for m in range(1, 6))
+    assert np.allclose(modules - 0.05 * ts.current_a, ts.voltage_v, atol=1e-9)
+
+
+def test_energy_is_conserved_within_half_a_percent(reference):
+    s = reference.summary
+    # battery energy out = wheel work + every loss (gear, motor, brake, cell ohmic and RC, wiring)
+    assert abs(s["balance_residual_rel"]) < 5e-3
+    assert s["balance_chemical_released_j"] > 0
+
+
+def test_terminal_energy_is_chemical_energy_less_cell_and_wiring_losses(reference):
+    s = reference.summary
+    cell_losses = (s["balance_cell_ohmic_loss_j"] + s["balance_cell_rc_loss_j"] + s["balance_cell_rc_stored_j"]
+                   + s["balance_wiring_loss_j"])
+    terminal = s["energy_kwh"] * 3.6e6
+    assert terminal + cell_losses == pytest.approx(s["balance_chemical_released_j"], rel=5e-3)
+
+
+def test_coulomb_counting_agrees_with_the_charge_drawn(reference):
+    s = reference.summary
+    # (SOC_initial - SOC_final) x 80 Ah = charge_ah: the paper found a discrepancy here
+    assert (s["soc_initial"] - s["soc_final"]) * 80.0 == pytest.approx(s["charge_ah"], rel=5e-3)
+
+
+def test_energy_is_the_integral_of_pack_power(reference):
+    ts = reference.timeseries
+    # Eq. (13)-(14): the power of each step held over the step
+    assert np.sum(ts.power_w.iloc[1:]) * 0.1 / 3.6e6 == pytest.approx(ts.energy_kwh.iloc[-1], rel=1e-9)
+
+
+def test_traction_less_regeneration_is_net_energy(reference):
+    s = reference.summary
+    assert s["energy_traction_kwh"] - s["energy_regen_kwh"] == pytest.approx(s["energy_kwh"], rel=1e-12)
+    assert s["energy_regen_kwh"] > 0
+
+
+def test_halving_the_time_step_moves_energy_and_soc_drop_less_than_0_2_percent(reference):
+    fine = model.simulate(cfg("sim.dt_s=0.05", "sim.output_dt_s=0.1")).summary
+    s = reference.summary
+    assert fine["energy_kwh"] == pytest.approx(s["energy_kwh"], rel=2e-3)
+    drop, drop_fine = s["soc_initial"] - s["soc_final"], fine["soc_initial"] - fine["soc_final"]
+    assert drop_fine == pytest.approx(drop, rel=2e-3)
+
+
+def test_driver_tracks_the_cycle_within_1_kmh(reference):
+    assert reference.summary["speed_error_max_kmh"] < 1.0
+
+
+def test_linear_range_starts_at_r_full_and_follows_soc(reference):
+    ts = reference.timeseries
+    assert ts.soc_range_km.iloc[0] == pytest.approx(95.0)
+    assert np.allclose(ts.soc_range_km, 95.0 * ts.soc)
+
+
+def test_energy_range_waits_for_the_warm_up(reference):
+    ts = reference.timeseries
+    assert ts.loc[ts.time_s < 30.0, "range_energy_km"].isna().all()
+    assert ts.loc[ts.time_s >= 30.0, "range_energy_km"].notna().all()
+
+
+def test_same_config_gives_the_same_numbers(reference):
+    again = model.simulate(cfg())
+    assert again.summary == reference.summary
+    assert again.timeseries.equals(reference.timeseries)
+
+
+def test_no_value_is_nan_or_infinite_but_the_energy_range_before_warm_up(reference):
+    ts = reference.timeseries.drop(columns=["range_energy_km", "specific_energy_wh_per_km"])
+    assert np.isfinite(ts.to_numpy(dtype=float)).all()

@@ -1,0 +1,83 @@
+import math
+
+import numpy as np
+import pytest
+
+import model
+from conftest import cfg
+from model import motor, to_config, vehicle
+
+
+@pytest.fixture(scope="module")
+def c():
+    return to_config(cfg())
+
+
+@pytest.fixture(scope="module")
+def vp(c):
+    return vehicle.params(c.vehicle)
+
+
+def test_peak_tractive_force_follows_eq_2a(vp):
+    # 79.22 * 8 * 0.95 / 0.30 = 2006.906 N; the paper prints 2006.2 N.
+    assert vehicle.tractive_force(79.22, 8.0, vp) == pytest.approx(2006.906, abs=1e-3)
+
+
+def test_tractive_force_in_regeneration_carries_the_gear_loss_the_other_way(vp):
+    # the wheel must supply tau*G/(r*eta) for the motor to receive tau
+    assert vehicle.tractive_force(-10.0, 8.0, vp) == pytest.approx(-10.0 * 8.0 / (0.3 * 0.95))
+    f = vehicle.tractive_force(-10.0, 8.0, vp)
+    assert vehicle.motor_torque_for_force(f, 8.0, vp) == pytest.approx(-10.0)
+
+
+def test_grade_force_at_10_degrees_is_459_8_n(vp):
+    # 270 * 9.81 * sin(10 deg) = 459.94 N; the paper prints 459.8 N (within 0.03 %)
+    assert vehicle.grade_force(math.radians(10.0), vp) == pytest.approx(459.8, rel=5e-4)
+
+
+def test_rolling_resistance_at_270_kg_is_39_7_n(vp):
+    assert vehicle.rolling_force(0.0, vp) == pytest.approx(39.73, abs=0.01)
+
+
+def test_aero_drag_follows_eq_3(vp):
+    v = 10.0
+    assert vehicle.aero_force(v, vp) == pytest.approx(0.5 * 1.2 * 0.7 * 0.9 * v**2)
+
+
+def _power_limited_top_speed(c):
+    """Closed form: P_max*eta_t = v*(mu*m*g + 0.5*rho*Cd*A*v^2), the real root of a cubic."""
+    v = c.vehicle
+    k = 0.5 * v.air_density_kg_m3 * v.drag_coefficient * v.frontal_area_m2
+    f_roll = v.rolling_resistance * v.mass_kg * v.gravity_m_s2
+    roots = np.roots([k, 0.0, f_roll, -c.motor.power_max_w * v.transmission_efficiency])
+    return float(max(r.real for r in roots if abs(r.imag) < 1e-9))
+
+
+def test_simulated_top_speed_matches_the_power_balance():
+    overrides = ("motor.speed_max_rpm=20000", "cycle.breakpoints=[[0,150],[600,150]]", "sim.duration_s=600",
+                 "sim.output_dt_s=1.0")
+    c = to_config(cfg(*overrides))
+    v_closed = _power_limited_top_speed(c)
+    res = model.simulate(cfg(*overrides))
+    assert res.timeseries["velocity_kmh"].iloc[-1] / 3.6 == pytest.approx(v_closed, rel=2e-3)
+
+
+def test_top_speed_is_capped_by_the_motor_speed_limit(c, vp):
+    mp = motor.params(c.motor)
+    v_cap = mp.speed_max * vp.wheel_radius / mp.gear_ratio
+    v_band = mp.speed_band * vp.wheel_radius / mp.gear_ratio
+    envelope = lambda v: vehicle.tractive_force(  # noqa: E731
+        motor.torque_limit_motoring(vehicle.motor_speed(v, mp.gear_ratio, vp), mp), mp.gear_ratio, vp)
+    v_top = vehicle.top_speed_mps(envelope, vp)
+    assert v_cap - v_band < v_top < v_cap
+    res = model.simulate(cfg("cycle.breakpoints=[[0,150],[600,150]]", "sim.duration_s=200", "sim.output_dt_s=1.0"))
+    assert res.timeseries["velocity_kmh"].iloc[-1] / 3.6 == pytest.approx(v_top, rel=1e-3)
+
+
+def test_steady_climb_needs_the_grade_force():
+    res = model.simulate(cfg("cycle.breakpoints=[[0,0],[20,18],[300,18]]", "cycle.grade_deg=10",
+                             "sim.duration_s=300"))
+    last = res.timeseries.iloc[-1]
+    v = last.velocity_kmh / 3.6
+    expected = 459.94 + 0.015 * 270 * 9.81 * math.cos(math.radians(10)) + 0.5 * 1.2 * 0.7 * 0.9 * v**2
+    assert last.tractive_force_n == pytest.approx(expected, rel=2e-3)
