@@ -19,14 +19,16 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from .config import BatteryConfig
+from .jit import cell_kernel, inline_cell_kernel, inline_kernel, kernel
 
+# What limited the pack current in a step (the `limit` column of the time series).
 LIMIT_NONE = 0
-LIMIT_VOLTAGE = 1
-LIMIT_SOC = 2
-LIMIT_POWER = 3
+LIMIT_VOLTAGE = 1   # discharge: a cell at its minimum voltage
+LIMIT_SOC = 2       # discharge: a cell at its minimum SOC
+LIMIT_POWER = 3     # discharge: the pack's maximum power E^2/4r
+LIMIT_REGEN = -1    # charge: a cell at its maximum voltage or SOC, or the pack full
 
 
 class PackParams(NamedTuple):
@@ -183,7 +185,7 @@ def pack_soc(soc: np.ndarray, p: PackParams) -> float:
 # the step, compiled
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def _expm1_ratio(x):
     """(exp(-x), (1 - exp(-x))/x) for x = dt/tau > 0.
 
@@ -197,7 +199,7 @@ def _expm1_ratio(x):
     return a, (1.0 - a) / x
 
 
-@njit(cache=True, inline="always", fastmath=True, error_model="numpy")
+@inline_cell_kernel
 def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
     """Write cell (g, j)'s Thevenin equivalent for a step of dt into w; return (E_j, 1/r_j).
 
@@ -224,7 +226,7 @@ def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
     return e, inv_r
 
 
-@njit(cache=True, fastmath=True, error_model="numpy")
+@cell_kernel
 def thevenin(state, p, dt, w):
     """Fill w with each cell's and group's equivalent for the first step.
 
@@ -253,7 +255,7 @@ def thevenin(state, p, dt, w):
     return e_pack, r_pack, qs / q
 
 
-@njit(cache=True)
+@kernel
 def current_for_power(power, e_pack, r_pack):
     """Eq. (12)-(13): I with (E - r I) I = P; the smaller root, in a form stable as P -> 0.
 
@@ -265,7 +267,7 @@ def current_for_power(power, e_pack, r_pack):
     return 2.0 * power / (e_pack + math.sqrt(disc))
 
 
-@njit(cache=True)
+@kernel
 def current_limits(state, p, dt, w, e_pack, r_pack, regen_allowed):
     """Range [i_min, i_max] of pack current the cells allow this step, and why i_max binds.
 
@@ -304,7 +306,7 @@ def current_limits(state, p, dt, w, e_pack, r_pack, regen_allowed):
     return min(i_min, 0.0), max(i_max, 0.0), why
 
 
-@njit(cache=True)
+@kernel
 def at_rest(state, p, w):
     """Fill w's step outputs for an instant with no current (the t = 0 record)."""
     n_g, n_p = state.soc.shape
@@ -321,7 +323,7 @@ def at_rest(state, p, w):
         w.soc_high[g] = state.soc[g].max()
 
 
-@njit(cache=True, fastmath=True, error_model="numpy")
+@cell_kernel
 def advance(state, p, dt, w, current, losses):
     """Apply pack current for one step, then prepare every cell's equivalent for the next.
 

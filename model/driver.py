@@ -12,9 +12,8 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from numba import njit
-
 from .config import DriverConfig
+from .jit import kernel
 
 
 class DriverParams(NamedTuple):
@@ -37,7 +36,7 @@ def params(c: DriverConfig) -> DriverParams:
     )
 
 
-@njit(cache=True)
+@kernel
 def pid_step(error, error_prev, integral, deriv, force_min, force_max, dt, p):
     """One controller step; returns (force demand N, new integral, new filtered derivative)."""
     a = math.exp(-dt / p.filter_time)

@@ -15,9 +15,8 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from numba import njit
-
 from .config import MotorConfig
+from .jit import kernel
 
 RPM = 2.0 * math.pi / 60.0
 LOSS_CONSTANT = 0
@@ -70,7 +69,7 @@ def crossover_speed(p: MotorParams) -> float:
     return p.power_max / p.torque_max
 
 
-@njit(cache=True)
+@kernel
 def torque_limit_motoring(omega, p):
     """Eq. (7): min(tau_max, P_max/omega), tapering to zero at the speed limit.
 
@@ -86,7 +85,7 @@ def torque_limit_motoring(omega, p):
     return t
 
 
-@njit(cache=True)
+@kernel
 def torque_limit_generating(omega, p):
     """Largest braking torque magnitude: tau_max, capped by the regen power."""
     if omega * p.torque_max > p.regen_power_max:
@@ -94,7 +93,7 @@ def torque_limit_generating(omega, p):
     return p.torque_max
 
 
-@njit(cache=True)
+@kernel
 def electrical_power(torque, omega, p):
     """DC power drawn by motor and drive (negative when regenerating)."""
     mech = torque * omega
@@ -103,7 +102,7 @@ def electrical_power(torque, omega, p):
     return mech + p.k_copper * torque * torque + p.k_iron * omega * omega + p.loss_fixed
 
 
-@njit(cache=True)
+@kernel
 def torque_for_power(power, omega, torque_sign, p):
     """The torque (of sign torque_sign) at which the drive draws `power`.
 

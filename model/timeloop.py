@@ -22,11 +22,11 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numba import njit
 
 from . import battery, cycle, driver, motor, vehicle
-from .battery import LIMIT_NONE, LIMIT_POWER
+from .battery import LIMIT_NONE, LIMIT_POWER, LIMIT_REGEN
 from .config import Config, to_config
+from .jit import kernel
 
 # Recorded signals, one row each of the signal matrix.
 SIGNALS = (
@@ -51,7 +51,7 @@ A_BATTERY = A_CELL  # advance() books its four terms from here on
 CUTOFF_NONE = 0
 
 
-@njit(cache=True)
+@kernel
 def _record(row, sig, mod, cells, groups, state, pp, w, t, v_ref, v, omega, dist, grade,
             current, v_pack, power, torque, f_tract, f_brake, acc, limit):
     sig[S_T, row] = t
@@ -102,7 +102,14 @@ def _record(row, sig, mod, cells, groups, state, pp, w, t, v_ref, v, omega, dist
                 cells[3, row, g, j] = state.throughput[g, j]
 
 
-@njit(cache=True)
+@kernel
+def _grade_at(dist, grade_dist, grade_rad):
+    if grade_dist.size == 1:
+        return grade_rad[0]
+    return np.interp(dist, grade_dist, grade_rad)
+
+
+@kernel
 def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
           vp, mp, dp, pp, state, w, sig, mod, cells, groups, acc):
     """Run up to n_steps; return (steps done, rows written, cut-off reason)."""
@@ -119,15 +126,22 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
     e_pack, r_pack, soc_pack = battery.thevenin(state, pp, dt, w)
     battery.at_rest(state, pp, w)
     v_oc = w.e_group.sum()
-    grade0 = np.interp(0.0, grade_dist, grade_rad)
-    _record(0, sig, mod, cells, groups, state, pp, w, 0.0, v_ref[0], 0.0, 0.0, 0.0, grade0,
-            0.0, v_oc, 0.0, 0.0, 0.0, 0.0, acc, 0)
+    grade = _grade_at(0.0, grade_dist, grade_rad)
+    # what the last completed step applied, for the record
+    current = 0.0
+    v_pack = v_oc
+    power = 0.0
+    f_tract = 0.0
+    f_brake = 0.0
+    limit = LIMIT_NONE
+    _record(0, sig, mod, cells, groups, state, pp, w, 0.0, v_ref[0], 0.0, 0.0, 0.0, grade,
+            current, v_pack, power, torque, f_tract, f_brake, acc, limit)
     row = 1
     reason = CUTOFF_NONE
     n = 0
     while n < n_steps:
         omega = vehicle.motor_speed(v, gear, vp)
-        grade = np.interp(dist, grade_dist, grade_rad)
+        grade = _grade_at(dist, grade_dist, grade_rad)
 
         # 1. driver
         err = v_ref[n] - v
@@ -145,32 +159,35 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
             t_cmd = max(vehicle.motor_torque_for_force(dp.regen_fraction * demand, gear, vp), -t_gen)
         else:
             t_cmd = 0.0
-        torque = t_cmd + (torque - t_cmd) * lag
-        torque = min(max(torque, -t_gen), t_mot)
+        t_step = t_cmd + (torque - t_cmd) * lag
+        t_step = min(max(t_step, -t_gen), t_mot)
 
         # 3. pack current
-        p_elec = motor.electrical_power(torque, omega, mp)
+        p_elec = motor.electrical_power(t_step, omega, mp)
         regen_ok = soc_pack < pp.soc_regen_max
         i_min, i_max, why = battery.current_limits(state, pp, dt, w, e_pack, r_pack, regen_ok)
-        current = battery.current_for_power(p_elec, e_pack, r_pack)
-        limit = LIMIT_NONE
-        if current > i_max:
+        i_step = battery.current_for_power(p_elec, e_pack, r_pack)
+        step_limit = LIMIT_NONE
+        if i_step > i_max:
             if cutoff_stop and why != LIMIT_POWER:
                 reason = why
                 break
-            limit = why
-        elif current < i_min:
-            limit = -1
-        if limit != LIMIT_NONE:
-            i_clip = min(max(current, i_min), i_max)
+            step_limit = why
+        elif i_step < i_min:
+            step_limit = LIMIT_REGEN
+        if step_limit != LIMIT_NONE:
+            i_clip = min(max(i_step, i_min), i_max)
             p_avail = (e_pack - r_pack * i_clip) * i_clip
-            torque = motor.torque_for_power(p_avail, omega, 1.0 if torque >= 0.0 else -1.0, mp)
-            p_elec = motor.electrical_power(torque, omega, mp)
-            current = min(max(battery.current_for_power(p_elec, e_pack, r_pack), i_min), i_max)
-            if limit > 0:
-                acc[A_DERATED] += dt
-            else:
+            t_step = motor.torque_for_power(p_avail, omega, 1.0 if t_step >= 0.0 else -1.0, mp)
+            p_elec = motor.electrical_power(t_step, omega, mp)
+            i_step = min(max(battery.current_for_power(p_elec, e_pack, r_pack), i_min), i_max)
+            if step_limit == LIMIT_REGEN:
                 acc[A_REGENLIM] += dt
+            else:
+                acc[A_DERATED] += dt
+        torque = t_step
+        current = i_step
+        limit = step_limit
 
         # 4. brakes
         f_tract = vehicle.tractive_force(torque, gear, vp)
@@ -219,14 +236,14 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
         n += 1
         if n % every == 0:
             _record(row, sig, mod, cells, groups, state, pp, w, n * dt, v_ref[n], v,
-                    vehicle.motor_speed(v, gear, vp), dist, grade, current, v_pack, power,
-                    torque, f_tract, f_brake, acc, limit)
+                    vehicle.motor_speed(v, gear, vp), dist, _grade_at(dist, grade_dist, grade_rad),
+                    current, v_pack, power, torque, f_tract, f_brake, acc, limit)
             row += 1
-    if reason != CUTOFF_NONE and (row == 0 or sig[S_T, row - 1] < n * dt):
-        # the last completed step, so the series ends where the run did
+    if reason != CUTOFF_NONE and n % every != 0:
+        # record the last completed step, so that the series ends where the run did
         _record(row, sig, mod, cells, groups, state, pp, w, n * dt, v_ref[n], v,
-                vehicle.motor_speed(v, gear, vp), dist, np.interp(dist, grade_dist, grade_rad),
-                0.0, sig[S_VPACK, row - 1], 0.0, torque, 0.0, 0.0, acc, reason)
+                vehicle.motor_speed(v, gear, vp), dist, _grade_at(dist, grade_dist, grade_rad),
+                current, v_pack, power, torque, f_tract, f_brake, acc, limit)
         row += 1
     return n, row, reason
 

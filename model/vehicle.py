@@ -9,10 +9,10 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from numba import njit
 from scipy.optimize import brentq
 
 from .config import VehicleConfig
+from .jit import kernel
 
 
 class VehicleParams(NamedTuple):
@@ -37,7 +37,7 @@ def params(c: VehicleConfig) -> VehicleParams:
     )
 
 
-@njit(cache=True)
+@kernel
 def tractive_force(torque_nm, gear_ratio, p):
     """Wheel force from motor torque, Eq. (2).
 
@@ -49,7 +49,7 @@ def tractive_force(torque_nm, gear_ratio, p):
     return torque_nm * gear_ratio / (p.eta_transmission * p.wheel_radius)
 
 
-@njit(cache=True)
+@kernel
 def motor_torque_for_force(force_n, gear_ratio, p):
     """Inverse of :func:`tractive_force`."""
     if force_n >= 0.0:
@@ -57,26 +57,26 @@ def motor_torque_for_force(force_n, gear_ratio, p):
     return force_n * p.wheel_radius * p.eta_transmission / gear_ratio
 
 
-@njit(cache=True)
+@kernel
 def aero_force(speed_mps, p):
     """Eq. (3); signed so that a tail wind faster than the vehicle pushes."""
     rel = speed_mps - p.wind_speed
     return p.half_rho_cd_a * rel * abs(rel)
 
 
-@njit(cache=True)
+@kernel
 def rolling_force(grade_rad, p):
     """Eq. (4): magnitude while the wheels roll."""
     return p.rolling_coeff * p.mass * p.gravity * math.cos(grade_rad)
 
 
-@njit(cache=True)
+@kernel
 def grade_force(grade_rad, p):
     """Eq. (5)."""
     return p.mass * p.gravity * math.sin(grade_rad)
 
 
-@njit(cache=True)
+@kernel
 def motor_speed(speed_mps, gear_ratio, p):
     """Eq. (6) solved for omega_m."""
     return speed_mps * gear_ratio / p.wheel_radius
