@@ -3,11 +3,12 @@
     >>> import model
     >>> cfg = model.compose(["vehicle.mass_kg=285"])
     >>> result = model.simulate(cfg)
-    >>> result.summary["energy_kwh"], result.timeseries.columns[:9]
+    >>> result.summary["energy_kwh"], list(result.timeseries.columns[1:10])  # the paper's nine ports
 """
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 from typing import Any, Dict, Optional
 
@@ -16,6 +17,7 @@ import pandas as pd
 from .config import Config, ConfigError, compose, to_config
 
 __all__ = ["Config", "ConfigError", "Result", "compose", "simulate", "to_config"]
+log = logging.getLogger("model")
 
 
 @dataclass(frozen=True)
@@ -27,9 +29,12 @@ class Result:
 
 
 def simulate(cfg: Any) -> Result:
-    """Run the model for a config as Hydra composes it (or a dict or a Config).
+    """Run the model for a config as Hydra composes it (:func:`compose`).
 
-    The config is validated first: a bad value raises ConfigError before any work.
+    A plain dict or a :class:`Config` is accepted too; it is merged onto the
+    schema's defaults, which (unlike conf/) carry no drive cycle, so give the
+    whole config. It is validated first: a bad value raises ConfigError before
+    any work.
     """
     from . import analytics
     from .timeloop import run
@@ -37,4 +42,9 @@ def simulate(cfg: Any) -> Result:
     raw = run(cfg)
     df = analytics.timeseries(raw)
     cells = analytics.cell_states(raw) if raw.config.sim.record_cells else None
-    return Result(timeseries=df, summary=analytics.summary(raw, df), cells=cells, raw=raw)
+    summary = analytics.summary(raw, df)
+    if raw.cutoff:
+        log.warning("pack cut-off (%s) at t = %.1f s: the run stopped there", raw.cutoff, summary["duration_s"])
+    if summary["derated_s"] > 0:
+        log.warning("the pack derated the motor power for %.1f s", summary["derated_s"])
+    return Result(timeseries=df, summary=summary, cells=cells, raw=raw)

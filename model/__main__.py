@@ -38,10 +38,6 @@ def main(cfg: DictConfig) -> None:
         write_parquet(result.cells, os.path.join(out, "cells.parquet"), meta)
     write_json(result.summary, os.path.join(out, "summary.json"))
     s = result.summary
-    if s["cutoff"]:
-        log.warning("pack cut-off (%s) at t = %.1f s: the run stopped there", s["cutoff"], s["duration_s"])
-    if s["derated_s"] > 0:
-        log.warning("power derated by the pack for %.1f s", s["derated_s"])
     log.info(
         "%.0f s, %.3f km: %.4f kWh (%.1f Wh/km), SOC %.4f -> %.4f, linear range %.2f -> %.2f km, "
         "tracking rms %.2f km/h (max %.2f)",

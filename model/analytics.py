@@ -131,16 +131,18 @@ def energy_balance(run: RawRun) -> Dict[str, float]:
     }
 
 
-def efficiency_chain(run: RawRun) -> Dict[str, float]:
-    """Eq. (18) as realised on the run: battery, motor+drive and gear efficiencies of the net flows."""
+def efficiency_chain(run: RawRun, released_j: float) -> Dict[str, float]:
+    """Eq. (18) as realised on the run: battery, motor+drive and gear efficiencies of the net flows.
+
+    released_j: the chemical energy the cells gave up (see energy_balance).
+    """
     acc = run.accumulators
-    released = energy_balance(run)["chemical_released_j"]
 
     def ratio(out, inp):
         return out / inp if inp > 0 else float("nan")
 
     chain = {
-        "eta_battery": ratio(acc["terminal_j"], released),
+        "eta_battery": ratio(acc["terminal_j"], released_j),
         "eta_motor_drive": ratio(acc["shaft_j"], acc["terminal_j"]),
         "eta_gear": ratio(acc["wheel_j"], acc["shaft_j"]),
     }
@@ -189,5 +191,5 @@ def summary(run: RawRun, df: pd.DataFrame) -> Dict[str, object]:
         "regen_limited_s": acc["regen_limited_s"],
     }
     out.update({f"balance_{k}": v for k, v in balance.items()})
-    out.update(efficiency_chain(run))
+    out.update(efficiency_chain(run, balance["chemical_released_j"]))
     return out
