@@ -35,10 +35,7 @@ class PackParams(NamedTuple):
     n_modules: int
     groups_per_module: int
     soc_bp: np.ndarray      # (K,) table breakpoints
-    ocv: np.ndarray         # (K,) V
-    r0: np.ndarray          # (K,) Ohm
-    r1: np.ndarray          # (K,) Ohm
-    tau: np.ndarray         # (K,) s
+    ocv: np.ndarray         # (K,) V, the OCV table (closed forms outside the loop)
     lines: np.ndarray       # (8, K-1) per table segment: intercept and slope in SOC of ocv, r0, r1, tau
     capacity: np.ndarray    # (G, P) C, per cell
     inv_capacity: np.ndarray    # (G, P) 1/C
@@ -82,15 +79,16 @@ def params(c: BatteryConfig, dt_max: float) -> PackParams:
     shape = (g, c.cells_in_parallel)
     rng = np.random.default_rng(c.spread.seed)
     # Draw in a fixed order so that one spread does not change with another.
-    cap_scale = 1.0 + c.spread.capacity_rel_std * rng.standard_normal(shape)
-    r_scale = 1.0 + c.spread.resistance_rel_std * rng.standard_normal(shape)
+    # Clipped to +-50 % so that no draw gives a non-physical (or negative) cell.
+    cap_scale = np.clip(1.0 + c.spread.capacity_rel_std * rng.standard_normal(shape), 0.5, 1.5)
+    r_scale = np.clip(1.0 + c.spread.resistance_rel_std * rng.standard_normal(shape), 0.5, 1.5)
     cell = c.cell
-    capacity = np.clip(cap_scale, 0.5, 1.5) * cell.capacity_ah * 3600.0
+    capacity = cap_scale * cell.capacity_ah * 3600.0
     # No cell can carry more than what its ohmic resistance allows between the
     # voltage limits and the OCV table (x4 for the RC voltage and margin); in
     # one step that moves its SOC by at most soc_guard, so further from a SOC
     # limit than this the per-cell SOC bounds cannot bind and are skipped.
-    r0_min = min(cell.r0_ohm) * float(np.min(np.clip(r_scale, 0.5, 1.5)))
+    r0_min = min(cell.r0_ohm) * float(r_scale.min())
     swing = max(max(cell.ocv_v) - c.cell_voltage_min_v, c.cell_voltage_max_v - min(cell.ocv_v), 0.1)
     soc_guard = 4.0 * swing / r0_min * dt_max / float(capacity.min())
     return PackParams(
@@ -98,14 +96,11 @@ def params(c: BatteryConfig, dt_max: float) -> PackParams:
         groups_per_module=c.cells_in_series,
         soc_bp=np.asarray(cell.soc, float),
         ocv=np.asarray(cell.ocv_v, float),
-        r0=np.asarray(cell.r0_ohm, float),
-        r1=np.asarray(cell.r1_ohm, float),
-        tau=np.asarray(cell.tau1_s, float),
         lines=_segment_lines(cell),
         capacity=capacity,
         inv_capacity=1.0 / capacity,
         group_capacity=capacity.sum(axis=1),
-        r_scale=np.clip(r_scale, 0.5, 1.5),
+        r_scale=r_scale,
         r_wire=c.wiring_resistance_ohm,
         v_min=c.cell_voltage_min_v,
         v_max=c.cell_voltage_max_v,
