@@ -99,3 +99,34 @@ def test_same_config_gives_the_same_numbers(reference):
 def test_no_value_is_nan_or_infinite_but_the_energy_range_before_warm_up(reference):
     ts = reference.timeseries.drop(columns=["range_energy_km", "specific_energy_wh_per_km"])
     assert np.isfinite(ts.to_numpy(dtype=float)).all()
+
+
+@pytest.mark.parametrize("overrides", [
+    ("motor=pmsm_8p4kw_losses",),
+    ("cycle.grade_deg=3", "battery.spread.capacity_rel_std=0.03", "battery.spread.resistance_rel_std=0.05",
+     "battery.spread.soc_std=0.01"),
+], ids=["loss_model", "hill_with_cell_spread"])
+def test_energy_is_conserved_beyond_the_reference(overrides):
+    s = model.simulate(cfg(*overrides, "sim.duration_s=600")).summary
+    assert abs(s["balance_residual_rel"]) < 5e-3
+
+
+def test_energy_range_is_remaining_energy_over_specific_energy(reference):
+    from model import analytics
+
+    ts = reference.timeseries
+    last = ts.iloc[-1]
+    remaining_wh = analytics.remaining_energy_j(np.array([last.soc]), reference.raw)[0] / 3600.0
+    e_spec = last.energy_kwh * 1000.0 / last.distance_km                     # Eq. (16), Wh/km
+    assert last.range_energy_km == pytest.approx(remaining_wh / e_spec, rel=1e-12)  # Eq. (17)
+    # 20 series groups x 80 Ah x the OCV table integrated from 0 to the SOC
+    assert remaining_wh == pytest.approx(20 * 80 * 3.745 * last.soc, rel=0.02)
+
+
+def test_driver_integrator_does_not_wind_up_at_the_torque_limit():
+    # 100 s asking for 150 km/h (the vehicle tops out near 64), then 30 km/h
+    res = model.simulate(cfg("cycle.breakpoints=[[0,150],[100,150],[101,30],[300,30]]", "sim.duration_s=300"))
+    ts = res.timeseries
+    after = ts[ts.time_s > 160]
+    assert after.velocity_kmh.max() < 30.5
+    assert abs(ts.velocity_kmh.iloc[-1] - 30.0) < 0.1
