@@ -95,12 +95,19 @@ def from_csv(path: str, name: Optional[str] = None, repeat: bool = True) -> Driv
                     f"cycle.path={path!r}", repeat)
 
 
+_TIME_NAMES = ("time", "time_s", "t")
+_SPEED_NAMES = ("speed", "data", "velocity", "speed_kmh", "v")
+
+
+def _pick(names, wanted):
+    lower = {n.lower(): n for n in names}
+    return next((lower[k] for k in wanted if k in lower), None)
+
+
 def _mat_arrays(var, where: str):
     """(time, speed) from an N x 2 matrix or a struct with time/speed fields."""
     if getattr(var, "dtype", None) is not None and var.dtype.names:
-        fields = {n.lower(): n for n in var.dtype.names}
-        tkey = next((fields[k] for k in ("time", "time_s", "t") if k in fields), None)
-        vkey = next((fields[k] for k in ("speed", "data", "velocity", "speed_kmh", "v") if k in fields), None)
+        tkey, vkey = _pick(var.dtype.names, _TIME_NAMES), _pick(var.dtype.names, _SPEED_NAMES)
         if tkey is None or vkey is None:
             raise ConfigError(f"{where}: struct fields {list(var.dtype.names)}; expected a time and a speed/Data field")
         return np.asarray(var[tkey][0, 0], float).ravel(), np.asarray(var[vkey][0, 0], float).ravel()
@@ -114,11 +121,16 @@ def _mat_arrays(var, where: str):
 
 def from_mat(path: str, variable: Optional[str] = None, speed_unit: str = "kmh", name: Optional[str] = None,
              repeat: bool = True) -> DriveCycle:
-    """A MATLAB ``driveCycle.mat``: an N x 2 [time, speed] matrix or a struct of time and speed."""
+    """A MATLAB ``driveCycle.mat``: an N x 2 [time, speed] matrix, a struct of time and
+    speed, or two vectors named like time and speed."""
     from scipy.io import loadmat
 
     data = {k: v for k, v in loadmat(path).items() if not k.startswith("__")}
     where = f"cycle.path={path!r}"
+    tkey, vkey = _pick(data, _TIME_NAMES), _pick(data, _SPEED_NAMES)
+    if variable is None and len(data) == 2 and tkey and vkey:
+        return _checked(name or os.path.basename(path), np.asarray(data[tkey], float),
+                        np.asarray(data[vkey], float) * _SPEED_UNIT_MPS[speed_unit], where, repeat)
     if variable is None:
         if len(data) != 1:
             raise ConfigError(f"{where}: holds {sorted(data)}; set cycle.mat_variable to one of them")

@@ -79,6 +79,21 @@ def test_mat_cycle_as_struct_with_time_and_data(tmp_path):
     assert c.speed_at(np.array([5.0]))[0] == pytest.approx(2.0)
 
 
+def test_mat_cycle_as_two_vectors(tmp_path):
+    path = tmp_path / "driveCycle.mat"
+    t = np.arange(0, 10.1, 0.1)
+    savemat(path, {"time": t, "speed": 18.0 * np.ones_like(t)})
+    c = cycle.from_mat(str(path))
+    assert c.speed_at(np.array([5.0]))[0] == pytest.approx(5.0)
+
+
+def test_mat_cycle_with_several_variables_asks_which(tmp_path):
+    path = tmp_path / "driveCycle.mat"
+    savemat(path, {"a": np.zeros((3, 2)), "b": np.zeros((3, 2))})
+    with pytest.raises(ConfigError, match="set cycle.mat_variable"):
+        cycle.from_mat(str(path))
+
+
 def test_mat_cycle_through_the_config_drives_the_run(tmp_path):
     import model
 
