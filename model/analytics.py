@@ -12,12 +12,24 @@ from typing import Dict
 import numpy as np
 import pandas as pd
 
-from . import battery
+from . import battery, motor, vehicle
+from .config import Config
 from .timeloop import RawRun
 
 J_PER_KWH = 3.6e6
 KMH = 3.6
 RPM = 60.0 / (2.0 * math.pi)
+
+
+def top_speed_mps(c: Config, grade_deg: float = 0.0) -> float:
+    """Steady-state top speed from the motor envelope (Eq. 7, speed limit) through the gear."""
+    vp, mp = vehicle.params(c.vehicle), motor.params(c.motor)
+
+    def envelope(v):
+        omega = vehicle.motor_speed(v, mp.gear_ratio, vp)
+        return vehicle.tractive_force(motor.torque_limit_motoring(omega, mp), mp.gear_ratio, vp)
+
+    return vehicle.top_speed_mps(envelope, vp, np.deg2rad(grade_deg))
 
 
 def remaining_energy_j(soc: np.ndarray, run: RawRun) -> np.ndarray:

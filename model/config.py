@@ -210,9 +210,9 @@ def _walk(obj: Any, prefix: str) -> None:
             _check_bounds(value, key, f.metadata)
 
 
-def _increasing(values: List[float], key: str, strict: bool = True) -> None:
+def _increasing(values: List[float], key: str) -> None:
     for a, b in zip(values, values[1:]):
-        if (b <= a) if strict else (b < a):
+        if b <= a:
             raise ConfigError(f"{key}={list(values)!r}: expected increasing values, found {a} then {b}")
 
 

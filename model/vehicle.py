@@ -94,7 +94,9 @@ def top_speed_mps(wheel_force_max, p: VehicleParams, grade_rad: float = 0.0, spe
     envelope through the gear). Returns speed_cap_mps if the force never falls
     below the road load before it, and 0 if the vehicle cannot move off.
     """
-    surplus = lambda v: wheel_force_max(v) - road_load(v, grade_rad, p)  # noqa: E731
+    def surplus(v):
+        return wheel_force_max(v) - road_load(v, grade_rad, p)
+
     if surplus(1e-6) <= 0:
         return 0.0
     if surplus(speed_cap_mps) >= 0:

@@ -6,7 +6,7 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-import model  # noqa: E402
+import model  # noqa: E402  (after the path is set)
 
 
 def cfg(*overrides):

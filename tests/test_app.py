@@ -8,8 +8,8 @@ import sys
 import pandas as pd
 import pytest
 import yaml
-
 from conftest import ROOT
+
 from model.io import read_metadata
 
 SUMMARY_KEYS = ["energy_kwh", "energy_traction_kwh", "energy_regen_kwh", "charge_ah", "distance_km",

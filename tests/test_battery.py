@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from conftest import cfg
 
 import model
-from conftest import cfg
 from model import battery, to_config
 
 FLAT = ("battery.cell.r0_ohm=[0.01,0.01,0.01,0.01,0.01,0.01,0.01]",

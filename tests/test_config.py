@@ -5,9 +5,9 @@ import subprocess
 import sys
 
 import pytest
+from conftest import ROOT, cfg
 
 import model
-from conftest import ROOT, cfg
 from model import ConfigError, to_config
 
 

@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
+from conftest import cfg
 
 import model
-from conftest import cfg
 
 LOW = ("battery.soc_initial=0.004", "sim.duration_s=600")
 

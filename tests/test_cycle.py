@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
+from conftest import cfg
 from scipy.io import savemat
 
-from conftest import cfg
 from model import ConfigError, cycle, to_config
 
 

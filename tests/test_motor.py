@@ -1,6 +1,6 @@
 import pytest
-
 from conftest import cfg
+
 from model import motor, to_config
 
 

@@ -2,10 +2,10 @@ import math
 
 import numpy as np
 import pytest
+from conftest import cfg
 
 import model
-from conftest import cfg
-from model import motor, to_config, vehicle
+from model import analytics, motor, to_config, vehicle
 
 
 @pytest.fixture(scope="module")
@@ -58,6 +58,7 @@ def test_simulated_top_speed_matches_the_power_balance():
                  "sim.output_dt_s=1.0")
     c = to_config(cfg(*overrides))
     v_closed = _power_limited_top_speed(c)
+    assert analytics.top_speed_mps(c) == pytest.approx(v_closed, rel=1e-9)
     res = model.simulate(cfg(*overrides))
     assert res.timeseries["velocity_kmh"].iloc[-1] / 3.6 == pytest.approx(v_closed, rel=2e-3)
 
@@ -66,9 +67,7 @@ def test_top_speed_is_capped_by_the_motor_speed_limit(c, vp):
     mp = motor.params(c.motor)
     v_cap = mp.speed_max * vp.wheel_radius / mp.gear_ratio
     v_band = mp.speed_band * vp.wheel_radius / mp.gear_ratio
-    envelope = lambda v: vehicle.tractive_force(  # noqa: E731
-        motor.torque_limit_motoring(vehicle.motor_speed(v, mp.gear_ratio, vp), mp), mp.gear_ratio, vp)
-    v_top = vehicle.top_speed_mps(envelope, vp)
+    v_top = analytics.top_speed_mps(c)
     assert v_cap - v_band < v_top < v_cap
     res = model.simulate(cfg("cycle.breakpoints=[[0,150],[600,150]]", "sim.duration_s=200", "sim.output_dt_s=1.0"))
     assert res.timeseries["velocity_kmh"].iloc[-1] / 3.6 == pytest.approx(v_top, rel=1e-3)
