@@ -19,8 +19,13 @@ def test_cutoff_stop_ends_the_run_and_says_why():
                        .to_numpy(dtype=float)).all()
 
 
-def test_cutoff_derate_runs_on_within_the_limits():
-    res = model.simulate(cfg(*LOW, "battery.cutoff_action=derate"))
+SPREAD = ("battery.spread.capacity_rel_std=0.05", "battery.spread.resistance_rel_std=0.1",
+          "battery.spread.soc_std=0.002", "battery.spread.seed=11")
+
+
+@pytest.mark.parametrize("spread", [(), SPREAD], ids=["identical_cells", "cell_spread"])
+def test_cutoff_derate_runs_on_within_the_limits(spread):
+    res = model.simulate(cfg(*LOW, *spread, "battery.cutoff_action=derate"))
     s = res.summary
     assert s["cutoff"] == ""
     assert s["duration_s"] == pytest.approx(600.0)
