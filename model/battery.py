@@ -232,7 +232,6 @@ def thevenin(state, p, dt, w):
     e_pack = 0.0
     r_pack = p.r_wire
     qs = 0.0
-    q = 0.0
     for g in range(n_g):
         conductance = 0.0
         current_sum = 0.0
@@ -242,12 +241,11 @@ def thevenin(state, p, dt, w):
             conductance += inv_r
             current_sum += e * inv_r
             qs += s * capacity[g, j]
-            q += capacity[g, j]
         w.r_group[g] = 1.0 / conductance
         w.e_group[g] = current_sum / conductance
         e_pack += w.e_group[g]
         r_pack += w.r_group[g]
-    return e_pack, r_pack, qs / q
+    return e_pack, r_pack, qs / p.group_capacity.sum()
 
 
 @kernel
@@ -308,12 +306,10 @@ def at_rest(state, p, w):
     for g in range(n_g):
         w.v_group[g] = w.e_group[g]
         qs = 0.0
-        q = 0.0
         for j in range(n_p):
             w.i[g, j] = 0.0
             qs += state.soc[g, j] * p.capacity[g, j]
-            q += p.capacity[g, j]
-        w.soc_group[g] = qs / q
+        w.soc_group[g] = qs / p.group_capacity[g]
         w.soc_low[g] = state.soc[g].min()
         w.soc_high[g] = state.soc[g].max()
 
@@ -339,7 +335,6 @@ def advance(state, p, dt, w, current, losses):
     e_next = 0.0
     r_next = p.r_wire
     qs_all = 0.0
-    q_all = 0.0
     ohmic = 0.0
     rc = 0.0
     stored = 0.0
@@ -349,7 +344,6 @@ def advance(state, p, dt, w, current, losses):
         v_g[g] = vg
         v_pack += vg
         qs = 0.0
-        q = 0.0
         lo = 1e9
         hi = -1e9
         conductance = 0.0
@@ -377,13 +371,12 @@ def advance(state, p, dt, w, current, losses):
             soc_a[g, j] = s
             thr_a[g, j] += abs(i) * dt
             qs += s * cap
-            q += cap
             lo = min(lo, s)
             hi = max(hi, s)
             e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
             conductance += inv_r
             current_sum += e * inv_r
-        w.soc_group[g] = qs / q
+        w.soc_group[g] = qs / p.group_capacity[g]
         w.soc_low[g] = lo
         w.soc_high[g] = hi
         r_g[g] = 1.0 / conductance
@@ -391,9 +384,8 @@ def advance(state, p, dt, w, current, losses):
         e_next += e_g[g]
         r_next += r_g[g]
         qs_all += qs
-        q_all += q
     losses[0] += ohmic
     losses[1] += rc
     losses[2] += stored
     losses[3] += chem
-    return v_pack, e_next, r_next, qs_all / q_all
+    return v_pack, e_next, r_next, qs_all / p.group_capacity.sum()
