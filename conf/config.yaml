@@ -9,6 +9,7 @@ defaults:
   - cycle: atv_competition
   - sim: reference
   - analytics: paper
+  - scenario: reference     # a run definition: sets duration, output step, cut-off
   - _self_
 
 hydra:

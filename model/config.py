@@ -158,7 +158,15 @@ class AnalyticsConfig:
 
 
 @dataclass
+class ScenarioConfig:
+    """What a run is for; the scenario file (conf/scenario/) also sets the sim and cycle keys it needs."""
+    name: str = _f("reference", "label of the run definition")
+    description: str = _f("", "what this run reproduces, for the report")
+
+
+@dataclass
 class Config:
+    scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
     vehicle: VehicleConfig = field(default_factory=VehicleConfig)
     motor: MotorConfig = field(default_factory=MotorConfig)
     driver: DriverConfig = field(default_factory=DriverConfig)

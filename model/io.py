@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import tempfile
 from contextlib import contextmanager
@@ -43,8 +44,21 @@ def read_metadata(path: str) -> Dict[str, str]:
     return {k.decode(): v.decode() for k, v in meta.items() if not k.startswith(b"pandas")}
 
 
+def _strict(value: Any) -> Any:
+    """NaN and inf become null: standard JSON, which DuckDB and jq read too."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def write_json(data: Dict[str, Any], path: str) -> None:
     with atomic_path(path) as tmp:
         with open(tmp, "w") as fh:
-            json.dump(data, fh, indent=2, sort_keys=False, allow_nan=True)
+            json.dump({k: _strict(v) for k, v in data.items()}, fh, indent=2, allow_nan=False)
             fh.write("\n")
+
+
+def write_text(text: str, path: str) -> None:
+    with atomic_path(path) as tmp:
+        with open(tmp, "w") as fh:
+            fh.write(text)

@@ -1,0 +1,41 @@
+# What the report shows and how it labels it. The studies themselves are
+# conf/study/*.yaml; every study gets a table and a figure automatically.
+reference_study: reference     # its one point is the paper's run behind Fig. 1 to 7
+
+# Columns of results/<study>/summary.parquet drawn against each study's axis;
+# the columns of the paper's tables for that study are drawn too.
+study_figure:
+  columns: [energy_kwh, specific_energy_wh_per_km, soc_final, distance_km, top_speed_kmh, hill_margin]
+
+# Axis titles for summary columns (a column without one is titled by its name).
+labels:
+  energy_kwh: "Energy (kWh)"
+  specific_energy_wh_per_km: "Specific energy (Wh/km)"
+  soc_final: "Final SOC (-)"
+  distance_km: "Distance (km)"
+  top_speed_kmh: "Top speed (km/h)"
+  hill_margin: "Hill margin, 15 deg (-)"
+  tractive_force_max_n: "Max tractive force, Eq. 2 (N)"
+  grade_force_15deg_n: "Grade force, 15 deg (N)"
+  rolling_force_n: "Rolling resistance (N)"
+  pack_voltage_nominal_v: "Nominal pack voltage (V)"
+  pack_capacity_ah: "Pack capacity (Ah)"
+  pack_energy_kwh: "Nominal pack energy (kWh)"
+  range_to_cutoff_km: "Range to cut-off (km)"
+
+# Columns of the per-study tables (report/tables/study_<name>.csv), after the axes.
+study_table:
+  columns: [duration_s, cutoff, distance_km, energy_kwh, specific_energy_wh_per_km, soc_final,
+            range_to_cutoff_km, top_speed_kmh, tractive_force_max_n, hill_margin,
+            pack_voltage_min_v, pack_current_max_a, motor_torque_max_nm, speed_error_max_kmh]
+
+figures:
+  fig1_cycle: "Fig. 1. The 600 s ATV competition drive cycle (reference profile)."
+  fig2_velocity: "Fig. 2. Velocity comparison: reference vs. actual vehicle velocity, 1000 s run."
+  fig3_soc_distance: "Fig. 3. Battery SOC and cumulative distance."
+  fig4_range: "Fig. 4. Estimated range: linear (Eq. 15) and energy-based (Eq. 17) estimators."
+  fig5_voltage: "Fig. 5. Pack terminal voltage."
+  fig6_torque: "Fig. 6. Motor torque."
+  fig7_energy: "Fig. 7. Cumulative energy drawn from the pack (Eq. 14)."
+  current: "Current scope: pack current (positive = discharge)."
+  modules: "Per-module SOC and voltage of the series modules (identical unless battery.spread gives the cells a spread)."

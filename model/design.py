@@ -1,0 +1,50 @@
+"""Closed-form design figures of a configuration: the analytic columns of Tables 4 to 6.
+
+These need no simulation: they follow from the parameters through the
+paper's equations, so a study's summary can carry them beside the simulated
+figures and the report can check the paper's arithmetic.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Dict
+
+from . import analytics, motor, vehicle
+from .config import Config
+
+HILL_GRADE_DEG = 15.0       # Table 5's hill
+EQ5_EXAMPLE_GRADE_DEG = 10.0  # the worked example under Eq. (5)
+
+
+def pack_voltage_nominal_v(c: Config) -> float:
+    """Eq. (12) at nominal cell voltage; it must count the N_s cells in series in each module."""
+    b = c.battery
+    return b.modules_in_series * b.cells_in_series * b.cell.voltage_nominal_v
+
+
+def pack_capacity_nominal_ah(c: Config) -> float:
+    """Q_pack = N_p * Q_cell (Sec. VI-C)."""
+    return c.battery.cells_in_parallel * c.battery.cell.capacity_ah
+
+
+def figures(c: Config) -> Dict[str, float]:
+    """Every analytic figure of a configuration, keyed as in the study summaries."""
+    vp, mp = vehicle.params(c.vehicle), motor.params(c.motor)
+    tractive = vehicle.tractive_force(c.motor.torque_max_nm, c.motor.gear_ratio, vp)  # Eq. (2)
+    hill = vehicle.grade_force(math.radians(HILL_GRADE_DEG), vp)                        # Eq. (5)
+    v_nom = pack_voltage_nominal_v(c)
+    q_ah = pack_capacity_nominal_ah(c)
+    return {
+        "tractive_force_max_n": tractive,
+        "top_speed_kmh": analytics.top_speed_mps(c) * analytics.KMH,
+        "crossover_speed_rad_s": motor.crossover_speed(mp),                              # Eq. (7)
+        "grade_force_15deg_n": hill,
+        "grade_force_10deg_n": vehicle.grade_force(math.radians(EQ5_EXAMPLE_GRADE_DEG), vp),
+        # Table 5 quotes mu_r*m*g, i.e. Eq. (4) on the flat.
+        "rolling_force_n": vehicle.rolling_force(0.0, vp),
+        "hill_margin": tractive / hill,
+        "pack_voltage_nominal_v": v_nom,
+        "pack_capacity_ah": q_ah,
+        "pack_energy_kwh": v_nom * q_ah / 1000.0,
+    }

@@ -1,0 +1,88 @@
+"""What the Snakefile builds: the studies, their resolved points, and the report's inputs.
+
+Everything is read and checked once, when Snakemake parses the workflow, so
+a bad study file stops the run before any job starts.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Any, Dict, List
+
+import yaml
+
+from .studies import Study, StudyError, load
+
+__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES"]
+
+# The paper's seven scopes (Fig. 1 to 7) and the two extra views of the pack.
+SCOPE_FIGURES = (
+    "fig1_cycle", "fig2_velocity", "fig3_soc_distance", "fig4_range", "fig5_voltage",
+    "fig6_torque", "fig7_energy", "current", "modules",
+)
+PAPER_TABLES = ("table2", "table3", "table4", "table5", "table6", "paper_comparison")
+
+
+def _read(path: str) -> Dict[str, Any]:
+    with open(path) as fh:
+        return yaml.safe_load(fh) or {}
+
+
+@dataclass(frozen=True)
+class Plan:
+    conf_dir: str
+    studies: Dict[str, Study]
+    configs: Dict[str, Dict[str, str]]   # study -> point id -> resolved config YAML
+    published: Dict[str, Any]
+    report: Dict[str, Any]
+
+    @classmethod
+    def load(cls, conf_dir: str) -> "Plan":
+        studies, configs = load(conf_dir)
+        published_path = os.path.join(conf_dir, "published.yaml")
+        report_path = os.path.join(conf_dir, "report.yaml")
+        published, report = _read(published_path), _read(report_path)
+        ref = report.get("reference_study")
+        if ref not in studies:
+            raise StudyError(f"{report_path}: reference_study={ref!r} is not a study in conf/study/")
+        if studies[ref].axes:
+            raise StudyError(f"{report_path}: reference_study={ref!r} must have no axes (one point)")
+        for name, table in published.get("tables", {}).items():
+            if table["study"] not in studies:
+                raise StudyError(
+                    f"{published_path}: tables.{name}.study={table['study']!r} is not a study in conf/study/"
+                )
+            if table["axis"] not in studies[table["study"]].axes:
+                raise StudyError(
+                    f"{published_path}: tables.{name}.axis={table['axis']!r} is not an axis of "
+                    f"conf/study/{table['study']}.yaml"
+                )
+        return cls(conf_dir, studies, configs, published, report)
+
+    # ---- paths -------------------------------------------------------------
+
+    def point_files(self, study: str, filename: str) -> List[str]:
+        return [f"results/{study}/{p.id}/{filename}" for p in self.studies[study].points]
+
+    @property
+    def reference(self) -> str:
+        return self.report["reference_study"]
+
+    def scenarios(self) -> Dict[str, str]:
+        """Scenario name -> its description, for the scenarios the studies use."""
+        out = {}
+        for name in sorted({s.scenario for s in self.studies.values()}):
+            doc = _read(os.path.join(self.conf_dir, "scenario", f"{name}.yaml"))
+            out[name] = (doc.get("scenario") or {}).get("description", "")
+        return out
+
+    def paper_table_inputs(self) -> Dict[str, str]:
+        """The study summaries behind Tables 4 to 6 and the headline comparison."""
+        names = {t["study"] for t in self.published["tables"].values()}
+        names |= {h["study"] for h in self.published["headline"]}
+        return {n: f"results/{n}/summary.parquet" for n in sorted(names)}
+
+    def axes(self, study: str) -> Dict[str, Dict[str, Any]]:
+        """Point id -> axis values, for a study's summary table."""
+        return {p.id: dict(p.values) for p in self.studies[study].points}

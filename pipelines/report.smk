@@ -1,0 +1,65 @@
+# The paper's tables and figures, one table and figure per study, and the report.
+
+
+rule scope_figures:
+    """Fig. 1 to 7 of the paper, the current scope and the per-module view, from the reference run."""
+    input:
+        timeseries=f"results/{PLAN.reference}/base/timeseries.parquet",
+        report_conf="conf/report.yaml",
+        code=os.path.join(ROOT, "pipelines", "figures.py"),
+    output:
+        [f"report/figures/{name}.png" for name in SCOPE_FIGURES],
+    script:
+        "figures.py"
+
+
+rule study_report:
+    """A study's headline figures against its axis (the paper's values marked) and its table."""
+    input:
+        summary="results/{study}/summary.parquet",
+        published="conf/published.yaml",
+        report_conf="conf/report.yaml",
+        code=os.path.join(ROOT, "pipelines", "figures.py"),
+    output:
+        figure="report/figures/study_{study}.png",
+        csv="report/tables/study_{study}.csv",
+        md="report/tables/study_{study}.md",
+    params:
+        axes=lambda w: list(PLAN.studies[w.study].axes),
+        description=lambda w: PLAN.studies[w.study].description,
+    script:
+        "figures.py"
+
+
+rule paper_tables:
+    """Tables 2 to 6 with the paper's values beside ours, and the number-by-number comparison."""
+    input:
+        **PLAN.paper_table_inputs(),
+        reference_config=f"results/{PLAN.reference}/base/config.yaml",
+        published="conf/published.yaml",
+        code=os.path.join(ROOT, "pipelines", "tables.py"),
+    output:
+        **{f"{name}_{ext}": f"report/tables/{name}.{ext}" for name in PAPER_TABLES for ext in ("csv", "md")},
+    script:
+        "tables.py"
+
+
+rule report:
+    """report/README.md: every table and figure with its caption, the comparison, how to rerun."""
+    input:
+        tables=[f"report/tables/{name}.md" for name in PAPER_TABLES],
+        comparison="report/tables/paper_comparison.csv",
+        figures=[f"report/figures/{name}.png" for name in SCOPE_FIGURES],
+        study_tables=[f"report/tables/study_{s}.md" for s in PLAN.studies],
+        study_figures=[f"report/figures/study_{s}.png" for s in PLAN.studies],
+        summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
+        report_conf="conf/report.yaml",
+        code=os.path.join(ROOT, "pipelines", "report.py"),
+    params:
+        studies=lambda w: {n: (s.description, s.scenario, s.mode, list(s.axes), len(s.points))
+                           for n, s in PLAN.studies.items()},
+        scenarios=PLAN.scenarios(),
+    output:
+        "report/README.md",
+    script:
+        "report.py"

@@ -1,0 +1,303 @@
+"""Studies as config: read ``conf/study/*.yaml``, expand their axes into points, resolve each point.
+
+A study file names a scenario (``conf/scenario/``), a mode and its axes::
+
+    description: Gear ratio sweep (paper Table 4)
+    scenario: endurance_4h
+    mode: product            # product (grid) or zip
+    axes:
+      motor.gear_ratio: range(6, 11)
+
+Axis values are written as Hydra sweeps (``a,b,c``, ``range(...)``,
+``choice(...)``), a single value, or a YAML list. An axis key is a config
+key (``vehicle.mass_kg``) or a config group (``motor``, choosing a file of
+``conf/motor/``). Everything is checked here, before Snakemake schedules a
+job, and every error names the study file and the key.
+
+A point's id is ``key=value`` per axis, joined by ``,`` (Hydra's own
+override_dirname style), so ``results/gear_ratio/motor.gear_ratio=6/``
+reads as what it ran.
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+import re
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Tuple
+
+import yaml
+from omegaconf import OmegaConf
+
+STUDY_KEYS = ("description", "scenario", "mode", "axes")
+MODES = ("product", "zip")
+BASE_POINT = "base"  # the id of the one point of a study without axes
+_NAME = re.compile(r"^[A-Za-z0-9_-]+$")
+_FORBIDDEN_IN_VALUE = ("/", ",", "=")
+
+
+class StudyError(ValueError):
+    """A study file that cannot be run; the message names the file and the key."""
+
+
+@dataclass(frozen=True)
+class Point:
+    id: str
+    values: Dict[str, Any]   # axis key -> value, typed as written (int stays int)
+
+
+@dataclass(frozen=True)
+class Study:
+    name: str
+    path: str
+    description: str
+    scenario: str
+    mode: str
+    axes: Dict[str, List[Any]]
+    points: Tuple[Point, ...]
+
+    def point(self, point_id: str) -> Point:
+        for p in self.points:
+            if p.id == point_id:
+                return p
+        raise KeyError(f"study {self.name!r} has no point {point_id!r}")
+
+
+# --------------------------------------------------------------------------
+# axis values
+
+
+def format_value(value: Any) -> str:
+    """The text of a value in a point id and in a Hydra override; round-trips through Hydra's parser."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if value is None:
+        return "null"
+    if isinstance(value, float):
+        return repr(value)  # 6.0 stays "6.0", so it parses back as a float
+    return str(value)
+
+
+def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
+    """The values of one axis, from Hydra sweep text, a single value or a YAML list."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    where = f"{path}: axes.{key}"
+    if raw is None or (isinstance(raw, (str, list)) and len(raw) == 0):
+        raise StudyError(f"{where}: the axis has no values; expected e.g. 'a,b,c', 'range(6, 11)' or a list")
+    if isinstance(raw, list):
+        values = list(raw)
+    elif isinstance(raw, (dict,)):
+        raise StudyError(f"{where}={raw!r}: expected sweep text or a list of values, not a mapping")
+    else:
+        try:
+            override = OverridesParser.create().parse_override(f"{key}={raw}")
+        except Exception as exc:
+            raise StudyError(f"{where}={raw!r}: not a Hydra sweep ({exc})") from None
+        if override.is_sweep_override():
+            if not override.is_discrete_sweep():
+                raise StudyError(f"{where}={raw!r}: expected discrete values (a,b,c / range / choice), not an interval")
+            values = list(override.sweep_iterator())
+        else:
+            values = [override.value()]
+    if not values:
+        raise StudyError(f"{where}={raw!r}: the axis has no values")
+    for v in values:
+        if isinstance(v, (dict, list)):
+            raise StudyError(f"{where}: value {v!r} is a {type(v).__name__}; expected a scalar per point")
+        text = format_value(v)
+        if any(ch in text for ch in _FORBIDDEN_IN_VALUE):
+            raise StudyError(f"{where}: value {v!r} contains one of {_FORBIDDEN_IN_VALUE}; a point id cannot")
+    texts = [format_value(v) for v in values]
+    dupes = sorted({t for t in texts if texts.count(t) > 1})
+    if dupes:
+        raise StudyError(f"{where}: repeated value(s) {dupes}")
+    return values
+
+
+def expand(axes: Dict[str, List[Any]], mode: str, path: str = "<study>") -> List[Point]:
+    """The points of a study: the grid of its axes (product) or their values side by side (zip)."""
+    keys = list(axes)
+    if not keys:
+        return [Point(id=BASE_POINT, values={})]
+    if mode == "zip":
+        lengths = {k: len(v) for k, v in axes.items()}
+        if len(set(lengths.values())) > 1:
+            raise StudyError(f"{path}: mode: zip needs axes of equal length, got {lengths}")
+        combos = list(zip(*axes.values()))
+    else:
+        combos = list(itertools.product(*axes.values()))
+    return [
+        Point(id=",".join(f"{k}={format_value(v)}" for k, v in zip(keys, combo)), values=dict(zip(keys, combo)))
+        for combo in combos
+    ]
+
+
+# --------------------------------------------------------------------------
+# study files
+
+
+def _read_yaml(path: str) -> Any:
+    try:
+        with open(path) as fh:
+            return yaml.safe_load(fh)
+    except yaml.YAMLError as exc:
+        raise StudyError(f"{path}: not valid YAML ({exc})") from None
+
+
+def read_study(path: str, conf_dir: str) -> Study:
+    """Parse and check the shape of one study file (not yet its values against the model)."""
+    name = os.path.splitext(os.path.basename(path))[0]
+    if not _NAME.match(name):
+        raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
+    doc = _read_yaml(path)
+    if not isinstance(doc, dict):
+        raise StudyError(f"{path}: expected a mapping with keys {list(STUDY_KEYS)}")
+    unknown = [k for k in doc if k not in STUDY_KEYS]
+    if unknown:
+        raise StudyError(f"{path}: unknown key {unknown[0]!r}; expected one of {list(STUDY_KEYS)}")
+    scenario = doc.get("scenario", "reference")
+    scenarios = available(conf_dir, "scenario")
+    if scenario not in scenarios:
+        raise StudyError(f"{path}: scenario={scenario!r} is not in conf/scenario/; expected one of {scenarios}")
+    mode = doc.get("mode", "product")
+    if mode not in MODES:
+        raise StudyError(f"{path}: mode={mode!r}; expected one of {list(MODES)}")
+    axes_raw = doc.get("axes") or {}
+    if not isinstance(axes_raw, dict):
+        raise StudyError(f"{path}: axes={axes_raw!r}; expected a mapping of config key to values")
+    axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
+    return Study(
+        name=name,
+        path=path,
+        description=str(doc.get("description") or name),
+        scenario=scenario,
+        mode=mode,
+        axes=axes,
+        points=tuple(expand(axes, mode, path)),
+    )
+
+
+def available(conf_dir: str, group: str) -> List[str]:
+    """The options of a config group: the YAML files of conf/<group>/."""
+    folder = os.path.join(conf_dir, group)
+    if not os.path.isdir(folder):
+        return []
+    return sorted(os.path.splitext(f)[0] for f in os.listdir(folder) if f.endswith(".yaml"))
+
+
+# --------------------------------------------------------------------------
+# resolving points into whole configs
+
+
+class Resolver:
+    """Composes each point's whole config; Hydra composes once per scenario and group choice.
+
+    Composing is the slow part (about 0.1 s); scalar axis values are then set
+    on the typed config, which checks their types as Hydra would.
+    """
+
+    def __init__(self, conf_dir: str):
+        self.conf_dir = conf_dir
+        self._composed: Dict[Tuple[str, ...], Any] = {}
+
+    def _base(self, overrides: Tuple[str, ...]):
+        if overrides not in self._composed:
+            from model.config import compose
+
+            self._composed[overrides] = compose(list(overrides), config_dir=self.conf_dir)
+        return self._composed[overrides]
+
+    def is_group(self, key: str) -> bool:
+        return os.path.isdir(os.path.join(self.conf_dir, key.replace(".", "/")))
+
+    def config(self, study: Study, point: Point):
+        """The validated, resolved DictConfig of one point (raises StudyError naming file and key)."""
+        from model.config import ConfigError, to_config
+
+        groups, scalars = [], []
+        for key, value in point.values.items():
+            (groups if self.is_group(key) else scalars).append((key, value))
+        for key, value in groups:
+            options = available(self.conf_dir, key.replace(".", "/"))
+            if format_value(value) not in options:
+                raise StudyError(
+                    f"{study.path}: axes.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
+                    f"expected one of {options}"
+                )
+        group_overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
+        cfg = self._base((f"scenario={study.scenario}", *group_overrides)).copy()
+        for key, value in scalars:
+            self._set(cfg, study, key, value)
+        try:
+            to_config(cfg)
+        except ConfigError as exc:
+            keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
+            raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
+        return cfg
+
+    def _set(self, cfg, study: Study, key: str, value: Any) -> None:
+        parent, _, leaf = key.rpartition(".")
+        node = OmegaConf.select(cfg, parent) if parent else cfg
+        if node is None or not OmegaConf.is_dict(node) or leaf not in node:
+            known = sorted(node.keys()) if node is not None and OmegaConf.is_dict(node) else sorted(cfg.keys())
+            raise StudyError(
+                f"{study.path}: axes.{key}: not a config key; expected one of "
+                f"{[f'{parent}.{k}' if parent else k for k in known]} or a config group"
+            )
+        if OmegaConf.is_dict(node[leaf]):
+            raise StudyError(f"{study.path}: axes.{key}: is a section of the config, not a value; name a key inside it")
+        try:
+            OmegaConf.update(cfg, key, value, merge=False)
+        except Exception as exc:
+            msg = str(exc).splitlines()[0]
+            raise StudyError(f"{study.path}: axes.{key}={value!r}: wrong type ({msg})") from None
+
+    def yaml(self, study: Study, point: Point) -> str:
+        return OmegaConf.to_yaml(self.config(study, point), resolve=True)
+
+
+def load(conf_dir: str, only: Optional[List[str]] = None) -> Tuple[Dict[str, Study], Dict[str, Dict[str, str]]]:
+    """Every study of conf/study/ and the resolved YAML config of each of its points.
+
+    Returns (studies by name, {study: {point id: config YAML}}). Raises
+    StudyError on the first bad file, before anything runs.
+    """
+    folder = os.path.join(conf_dir, "study")
+    names = available(conf_dir, "study")
+    if only is not None:
+        missing = [n for n in only if n not in names]
+        if missing:
+            raise StudyError(f"study {missing[0]!r} is not in {folder}/; expected one of {names}")
+        names = [n for n in names if n in only]
+    resolver = Resolver(conf_dir)
+    studies, configs = {}, {}
+    for name in names:
+        study = read_study(os.path.join(folder, f"{name}.yaml"), conf_dir)
+        studies[name] = study
+        configs[name] = {p.id: resolver.yaml(study, p) for p in study.points}
+    return studies, configs
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """``python -m pipelines.studies``: list the studies and their points (and check them)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("--conf", default=os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf"))
+    args = ap.parse_args(argv)
+    try:
+        studies, _ = load(args.conf)
+    except StudyError as exc:
+        print(f"error: {exc}")
+        return 2
+    for s in studies.values():
+        print(f"{s.name}: {s.description} [scenario {s.scenario}, {s.mode}, {len(s.points)} points]")
+        for p in s.points:
+            print(f"  results/{s.name}/{p.id}/")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
