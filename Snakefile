@@ -22,8 +22,10 @@ os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYT
 
 from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError  # noqa: E402
 
+# `--config conf=DIR` runs the same workflow on another config tree (the tests do).
+CONF = os.path.abspath(config.get("conf", os.path.join(ROOT, "conf")))
 try:
-    PLAN = Plan.load(os.path.join(ROOT, "conf"))
+    PLAN = Plan.load(CONF)
 except StudyError as exc:
     sys.exit(f"Study error: {exc}")
 

@@ -5,7 +5,7 @@ rule scope_figures:
     """Fig. 1 to 7 of the paper, the current scope and the per-module view, from the reference run."""
     input:
         timeseries=f"results/{PLAN.reference}/base/timeseries.parquet",
-        report_conf="conf/report.yaml",
+        report_conf=os.path.join(CONF, "report.yaml"),
         code=os.path.join(ROOT, "pipelines", "figures.py"),
     output:
         [f"report/figures/{name}.png" for name in SCOPE_FIGURES],
@@ -17,8 +17,8 @@ rule study_report:
     """A study's headline figures against its axis (the paper's values marked) and its table."""
     input:
         summary="results/{study}/summary.parquet",
-        published="conf/published.yaml",
-        report_conf="conf/report.yaml",
+        published=os.path.join(CONF, "published.yaml"),
+        report_conf=os.path.join(CONF, "report.yaml"),
         code=os.path.join(ROOT, "pipelines", "figures.py"),
     output:
         figure="report/figures/study_{study}.png",
@@ -36,7 +36,7 @@ rule paper_tables:
     input:
         **PLAN.paper_table_inputs(),
         reference_config=f"results/{PLAN.reference}/base/config.yaml",
-        published="conf/published.yaml",
+        published=os.path.join(CONF, "published.yaml"),
         code=os.path.join(ROOT, "pipelines", "tables.py"),
     output:
         **{f"{name}_{ext}": f"report/tables/{name}.{ext}" for name in PAPER_TABLES for ext in ("csv", "md")},
@@ -53,7 +53,7 @@ rule report:
         study_tables=[f"report/tables/study_{s}.md" for s in PLAN.studies],
         study_figures=[f"report/figures/study_{s}.png" for s in PLAN.studies],
         summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
-        report_conf="conf/report.yaml",
+        report_conf=os.path.join(CONF, "report.yaml"),
         code=os.path.join(ROOT, "pipelines", "report.py"),
     params:
         studies=lambda w: {n: (s.description, s.scenario, s.mode, list(s.axes), len(s.points))

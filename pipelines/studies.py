@@ -149,9 +149,10 @@ def _read_yaml(path: str) -> Any:
 def read_study(path: str, conf_dir: str) -> Study:
     """Parse and check the shape of one study file (not yet its values against the model)."""
     name = os.path.splitext(os.path.basename(path))[0]
+    doc = _read_yaml(path)
+    path = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
     if not _NAME.match(name):
         raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
-    doc = _read_yaml(path)
     if not isinstance(doc, dict):
         raise StudyError(f"{path}: expected a mapping with keys {list(STUDY_KEYS)}")
     unknown = [k for k in doc if k not in STUDY_KEYS]
@@ -238,15 +239,19 @@ class Resolver:
         return cfg
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
-        parent, _, leaf = key.rpartition(".")
-        node = OmegaConf.select(cfg, parent) if parent else cfg
-        if node is None or not OmegaConf.is_dict(node) or leaf not in node:
-            known = sorted(node.keys()) if node is not None and OmegaConf.is_dict(node) else sorted(cfg.keys())
-            raise StudyError(
-                f"{study.path}: axes.{key}: not a config key; expected one of "
-                f"{[f'{parent}.{k}' if parent else k for k in known]} or a config group"
-            )
-        if OmegaConf.is_dict(node[leaf]):
+        node, path = cfg, []
+        for part in key.split("."):
+            where = ".".join(path)
+            if not OmegaConf.is_dict(node):
+                raise StudyError(f"{study.path}: axes.{key}: not a config key; {where} is a value without key {part!r}")
+            if part not in node:
+                known = [f"{where}.{k}" if where else k for k in sorted(node.keys())]
+                raise StudyError(
+                    f"{study.path}: axes.{key}: not a config key; expected one of {known}"
+                    + ("" if path else " or a config group")
+                )
+            node, path = node[part], path + [part]
+        if OmegaConf.is_dict(node):
             raise StudyError(f"{study.path}: axes.{key}: is a section of the config, not a value; name a key inside it")
         try:
             OmegaConf.update(cfg, key, value, merge=False)

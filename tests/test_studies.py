@@ -1,0 +1,155 @@
+"""Studies as config: expansion of axes into points, their ids, and errors on bad study files."""
+
+import os
+import shutil
+import textwrap
+
+import pytest
+from conftest import ROOT, cfg
+from omegaconf import OmegaConf
+
+from pipelines import studies
+from pipelines.studies import StudyError
+
+
+@pytest.fixture
+def conf(tmp_path):
+    """A copy of conf/ without its studies, to drop study files into."""
+    target = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), target)
+    shutil.rmtree(target / "study")
+    (target / "study").mkdir()
+    return target
+
+
+def write_study(conf, name, text):
+    path = conf / "study" / f"{name}.yaml"
+    path.write_text(textwrap.dedent(text))
+    return str(path)
+
+
+def load(conf):
+    return studies.load(str(conf))
+
+
+def test_product_mode_spans_the_grid_in_axis_order(conf):
+    write_study(conf, "grid", """
+        axes:
+          motor.gear_ratio: range(6, 8)
+          vehicle.mass_kg: 240, 300
+    """)
+    s, _ = load(conf)
+    assert [p.id for p in s["grid"].points] == [
+        "motor.gear_ratio=6,vehicle.mass_kg=240",
+        "motor.gear_ratio=6,vehicle.mass_kg=300",
+        "motor.gear_ratio=7,vehicle.mass_kg=240",
+        "motor.gear_ratio=7,vehicle.mass_kg=300",
+    ]
+
+
+def test_zip_mode_pairs_values_side_by_side(conf):
+    write_study(conf, "pairs", """
+        mode: zip
+        axes:
+          motor.gear_ratio: 6, 8
+          vehicle.mass_kg: [240, 300]
+    """)
+    s, _ = load(conf)
+    assert [p.values for p in s["pairs"].points] == [
+        {"motor.gear_ratio": 6, "vehicle.mass_kg": 240},
+        {"motor.gear_ratio": 8, "vehicle.mass_kg": 300},
+    ]
+
+
+def test_point_ids_are_the_same_on_every_load(conf):
+    write_study(conf, "grid", """
+        axes:
+          vehicle.mass_kg: choice(300, 240.5)
+          motor: pmsm_8p4kw, pmsm_8p4kw_losses
+    """)
+    first, configs_first = load(conf)
+    second, configs_second = load(conf)
+    assert [p.id for p in first["grid"].points] == [p.id for p in second["grid"].points]
+    assert configs_first == configs_second
+
+
+def test_int_and_float_values_keep_their_type(conf):
+    write_study(conf, "types", """
+        axes:
+          motor.gear_ratio: 6, 6.5, 7.0
+    """)
+    s, _ = load(conf)
+    values = [p.values["motor.gear_ratio"] for p in s["types"].points]
+    assert values == [6, 6.5, 7.0]
+    assert [type(v) for v in values] == [int, float, float]
+    assert [p.id for p in s["types"].points] == [
+        "motor.gear_ratio=6", "motor.gear_ratio=6.5", "motor.gear_ratio=7.0"]
+
+
+def test_a_study_without_axes_is_one_base_point(conf):
+    write_study(conf, "ref", "scenario: reference\naxes: {}\n")
+    s, _ = load(conf)
+    assert [(p.id, p.values) for p in s["ref"].points] == [("base", {})]
+
+
+def test_resolved_point_config_equals_hydras_own_composition(conf):
+    write_study(conf, "gear", """
+        scenario: endurance_4h
+        axes:
+          motor.gear_ratio: 7
+    """)
+    _, configs = load(conf)
+    composed = cfg("scenario=endurance_4h", "motor.gear_ratio=7")
+    assert configs["gear"]["motor.gear_ratio=7"] == OmegaConf.to_yaml(composed, resolve=True)
+
+
+def test_a_group_axis_chooses_a_config_file(conf):
+    write_study(conf, "motors", "axes:\n  motor: pmsm_8p4kw, pmsm_8p4kw_losses\n")
+    _, configs = load(conf)
+    loss_models = [OmegaConf.create(y).motor.loss_model for y in configs["motors"].values()]
+    assert loss_models == ["constant", "rated_point"]
+
+
+def test_scenario_sets_the_run_definition(conf):
+    write_study(conf, "endurance", "scenario: endurance_4h\naxes: {}\n")
+    _, configs = load(conf)
+    resolved = OmegaConf.create(configs["endurance"]["base"])
+    assert (resolved.scenario.name, resolved.sim.duration_s) == ("endurance_4h", 14400.0)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("descripton: typo\naxes: {}\n", "unknown key 'descripton'"),
+        ("axes:\n  vehicle.mass: 240, 300\n", "axes.vehicle.mass: not a config key"),
+        ("axes:\n  vehicle.mass_kg: ''\n", "axes.vehicle.mass_kg: the axis has no values"),
+        ("axes:\n  vehicle.mass_kg: []\n", "axes.vehicle.mass_kg: the axis has no values"),
+        ("axes:\n  vehicle.mass_kg:\n", "axes.vehicle.mass_kg: the axis has no values"),
+        ("scenario: endurance_8h\naxes: {}\n", "scenario='endurance_8h' is not in conf/scenario/"),
+        ("axes:\n  motor.gear_ratio: six, seven\n", "axes.motor.gear_ratio='six': wrong type"),
+        ("axes:\n  vehicle.mass_kg: -5, 10\n", "vehicle.mass_kg=-5.0: expected a value > 0"),
+        ("axes:\n  motor: pmsm_8p4kw, nope\n", "axes.motor='nope': no file conf/motor/nope.yaml"),
+        ("axes:\n  vehicle: 1, 2\n", "axes.vehicle=1: no file conf/vehicle/1.yaml"),
+        ("axes:\n  vehicle.mass_kg: interval(200, 300)\n", "expected discrete values"),
+        ("axes:\n  vehicle.mass_kg: 240, 240\n", "repeated value(s) ['240']"),
+        ("mode: zip\naxes:\n  motor.gear_ratio: 6, 7\n  vehicle.mass_kg: 1, 2, 3\n", "zip needs axes of equal length"),
+        ("mode: grid\naxes: {}\n", "mode='grid'"),
+        ("axes:\n  battery: {modules_in_series: 4}\n", "not a mapping"),
+    ],
+)
+def test_a_bad_study_file_is_refused_naming_the_file_and_key(conf, text, expected):
+    write_study(conf, "bad", text)
+    with pytest.raises(StudyError) as err:
+        load(conf)
+    message = str(err.value)
+    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
+    assert expected in message, message
+
+
+def test_the_projects_studies_reproduce_the_papers_sweeps():
+    s, _ = studies.load(os.path.join(ROOT, "conf"))
+    axis_values = {name: {k: v for k, v in st.axes.items()} for name, st in s.items()}
+    assert axis_values["gear_ratio"] == {"motor.gear_ratio": [6, 7, 8, 9, 10]}
+    assert axis_values["vehicle_mass"] == {"vehicle.mass_kg": [240, 255, 270, 285, 300]}
+    assert axis_values["battery_config"] == {"battery.modules_in_series": [4, 5, 6]}
+    assert s["gear_ratio"].scenario == "endurance_4h"
