@@ -9,8 +9,6 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from scipy.optimize import brentq
-
 from .config import VehicleConfig
 from .jit import kernel
 
@@ -94,6 +92,8 @@ def top_speed_mps(wheel_force_max, p: VehicleParams, grade_rad: float = 0.0, spe
     envelope through the gear). Returns speed_cap_mps if the force never falls
     below the road load before it, and 0 if the vehicle cannot move off.
     """
+    from scipy.optimize import brentq  # here, not at the top: it costs every pipeline job 0.4 s of import
+
     def surplus(v):
         return wheel_force_max(v) - road_load(v, grade_rad, p)
 

@@ -165,7 +165,7 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
             cats = list(dict.fromkeys(df[axis]))
             xs, ticks = np.array([cats.index(v) for v in df[axis]], dtype=float), cats
         groups = df.groupby(axes[1:], sort=False).indices if len(axes) > 1 else {None: np.arange(len(df))}
-        for ax, col in zip(grid.flat, panels):
+        for i, (ax, col) in enumerate(zip(grid.flat, panels)):
             y = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
             for key, idx in groups.items():
                 label = "ours" if key is None else ", ".join(f"{k}={v}" for k, v in zip(axes[1:], np.atleast_1d(key)))
@@ -177,7 +177,7 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
             ax.set_xlabel(axis or "")
             if ticks is not None:
                 ax.set_xticks(range(len(ticks)), ticks)
-            if col in marks or len(groups) > 1:
+            if col in marks or (i == 0 and len(groups) > 1):
                 ax.legend()
         for ax in list(grid.flat)[len(panels):]:
             ax.set_visible(False)
