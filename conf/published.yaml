@@ -109,16 +109,19 @@ tables:
         label: "E_total (kWh)"
         kind: simulated
         reason: >-
-          The paper does not say which run these come from. On our
-          reconstructed 4 h endurance run the vehicle drives 70.8 km at about
-          22 Wh/km, a third of the paper's 68 to 81 Wh/km.
+          The paper does not say which run these come from; on our
+          reconstructed 4 h endurance run the vehicle drives 70.8 km. With
+          Table 3's constant 92 % drive efficiency the energy cannot depend on
+          G_r (the same wheel work through the same efficiencies); with the
+          part-load loss model (motor=pmsm_8p4kw_losses) it rises with G_r on
+          this cycle. Neither has the paper's minimum at G_r = 8.
       - column: specific_energy_wh_per_km
         label: "e_spec (Wh/km)"
         kind: simulated
         reason: >-
-          The paper's 68 to 81 Wh/km is three to four times what the road load
-          of this vehicle on this cycle needs; it is also 4.5 times its own
-          1000 s result.
+          The paper's 68 to 81 Wh/km is 3.6 to 4.3 times the road work per km
+          of this vehicle on this cycle (18.9 Wh/km at the wheels: aero and
+          rolling resistance on the reference run).
       - column: soc_final
         label: "Final SOC"
         kind: simulated

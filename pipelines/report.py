@@ -52,10 +52,13 @@ def build(tables: Dict[str, str], figures: Dict[str, str], captions: Dict[str, s
         "",
     ]
     if len(differs):
-        out += ["Numbers that differ:", ""]
-        for r in differs.itertuples(index=False):
-            at = f" ({r.at})" if r.source != "headline" else ""
-            out.append(f"- {r.source}, {r.quantity}{at}: paper {r.paper:g}, ours {r.ours:.5g}. {r.reason}")
+        out += ["Numbers that differ, and why:", ""]
+        for (source, quantity), rows in differs.groupby(["source", "quantity"], sort=False):
+            pairs = "; ".join(
+                (f"{r.at}: " if source != "headline" else "") + f"paper {r.paper:g}, ours {r.ours:.4g}"
+                for r in rows.itertuples(index=False)
+            )
+            out.append(f"- **{source}, {quantity}**: {pairs}. {rows['reason'].iloc[0]}")
         out.append("")
     out += ["Scenarios (run definitions, `conf/scenario/`):", ""]
     out += [f"- `{name}`: {text}" for name, text in scenarios.items()]
