@@ -22,6 +22,11 @@ labels:
   pack_capacity_ah: "Pack capacity (Ah)"
   pack_energy_kwh: "Nominal pack energy (kWh)"
   range_to_cutoff_km: "Range to cut-off (km)"
+  range_linear_km_initial: "Linear range at start (km)"
+  range_linear_km_final: "Linear range at end (km)"
+  grade_force_10deg_n: "Grade force, 10 deg (N)"
+  crossover_speed_rad_s: "Power crossover speed (rad/s)"
+  eta_total: "Powertrain efficiency (-)"
 
 # Columns of the per-study tables (report/tables/study_<name>.csv), after the axes.
 study_table:

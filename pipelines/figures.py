@@ -146,20 +146,39 @@ def paper_marks(published: Dict[str, Any], study: str, axis: Optional[str]) -> D
     return marks
 
 
+def ratio_figure(row: pd.Series, marks: Dict[str, List[tuple]], labels: Dict[str, str], description: str,
+                 path: str) -> None:
+    """A study of one point: each published number it has, as ours / paper (1 = the paper's value)."""
+    items = [(labels.get(c, c), float(row[c]), v) for c, pts in marks.items() for _, v in pts if c in row.index]
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(8.0, 0.45 * len(items) + 1.2))
+        ys = np.arange(len(items))[::-1]
+        ratios = [ours / paper for _, ours, paper in items]
+        ax.axvline(1.0, color=PAPER_COLOR, lw=1.0)
+        ax.hlines(ys, 1.0, ratios, color=OURS_COLOR, lw=2.0)
+        ax.plot(ratios, ys, "o", color=OURS_COLOR)
+        ax.set_yticks(ys, [f"{name}  (ours {ours:.5g}, paper {paper:g})" for name, ours, paper in items])
+        ax.set_xlabel("ours / paper")
+        ax.grid(axis="y", visible=False)
+        ax.set_title(description)
+        save(fig, path)
+
+
 def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: Dict[str, str],
                  published: Dict[str, Any], study: str, description: str, path: str) -> None:
     """A panel per column against the first axis, a line per value of the other axes, paper values as crosses."""
     axis = axes[0] if axes else None
     marks = paper_marks(published, study, axis)
+    if axis is None:
+        ratio_figure(df.iloc[0], marks, labels, description, path)
+        return
     wanted = list(dict.fromkeys([*columns, *marks]))
     panels = [c for c in wanted if c in df.columns and pd.to_numeric(df[c], errors="coerce").notna().any()]
     ncols = 3
     nrows = max(1, math.ceil(len(panels) / ncols))
     with plt.rc_context(STYLE):
         fig, grid = plt.subplots(nrows, ncols, figsize=(10.0, 2.7 * nrows + 0.5), squeeze=False)
-        if axis is None:
-            xs, ticks = np.zeros(len(df)), ["base"]
-        elif pd.api.types.is_numeric_dtype(df[axis]):
+        if pd.api.types.is_numeric_dtype(df[axis]):
             xs, ticks = df[axis].to_numpy(dtype=float), None
         else:
             cats = list(dict.fromkeys(df[axis]))

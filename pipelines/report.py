@@ -82,8 +82,8 @@ def build(tables: Dict[str, str], figures: Dict[str, str], captions: Dict[str, s
             "",
             f"![study {name}]({_rel(study_figures[name])})",
             "",
-            f"*{description}: headline figures against `{axes[0] if axes else 'the base point'}`; "
-            "crosses mark the paper's values.*",
+            (f"*{description}: headline figures against `{axes[0]}`; crosses mark the paper's values.*" if axes
+             else f"*{description}: each published number of this run as ours / paper (1 = the paper's value).*"),
             "",
             _read(study_tables[name]),
             "",
