@@ -16,6 +16,7 @@ import pandas as pd  # noqa: E402
 
 from model.cycle import DriveCycle  # noqa: E402
 from model.io import atomic_path  # noqa: E402
+from pipelines.studies import format_value  # noqa: E402
 
 STYLE = {
     "figure.figsize": (8.0, 3.6),
@@ -31,6 +32,7 @@ STYLE = {
     "legend.fontsize": 8,
     "legend.frameon": False,
     "lines.linewidth": 1.2,
+    "axes.formatter.useoffset": False,   # 21.75, not "+2.174e1" and 0.01
 }
 REF_COLOR, OURS_COLOR, PAPER_COLOR = "0.55", "tab:blue", "black"
 
@@ -146,6 +148,17 @@ def paper_marks(published: Dict[str, Any], study: str, axis: Optional[str]) -> D
     return marks
 
 
+def _no_magnified_noise(ax, y: np.ndarray) -> None:
+    """Autoscale would blow a change of 1e-4 up to the full height; show such a column as flat."""
+    y = y[np.isfinite(y)]
+    if len(y) == 0:
+        return
+    scale = max(float(np.abs(y).max()), 1.0)
+    if float(y.max() - y.min()) < 1e-3 * scale:
+        mid = 0.5 * float(y.max() + y.min())
+        ax.set_ylim(mid - 0.05 * scale, mid + 0.05 * scale)
+
+
 def ratio_figure(row: pd.Series, marks: Dict[str, List[tuple]], labels: Dict[str, str], description: str,
                  path: str) -> None:
     """A study of one point: each published number it has, as ours / paper (1 = the paper's value)."""
@@ -193,9 +206,12 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
                 mx = [0.0 if x is None else float(x) for x, _ in marks[col]]
                 ax.plot(mx, [v for _, v in marks[col]], "x", color=PAPER_COLOR, ms=7, mew=1.6, label="paper")
             ax.set_title(labels.get(col, col))
+            _no_magnified_noise(ax, y)
             ax.set_xlabel(axis or "")
             if ticks is not None:
                 ax.set_xticks(range(len(ticks)), ticks)
+            elif len(set(xs)) <= 12:
+                ax.set_xticks(sorted(set(xs)), [format_value(v) for v in sorted(set(df[axis]))])
             if col in marks or (i == 0 and len(groups) > 1):
                 ax.legend()
         for ax in list(grid.flat)[len(panels):]:
