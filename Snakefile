@@ -20,7 +20,7 @@ sys.path.insert(0, ROOT)
 # Rule scripts run in their own Python processes and import model/ and pipelines/.
 os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)
 
-from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError  # noqa: E402
+from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError, source_digest  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).
 CONF = os.path.abspath(config.get("conf", os.path.join(ROOT, "conf")))

@@ -1,14 +1,13 @@
 # One job per study point. The point's whole resolved config is a param, so
 # Snakemake reruns exactly the points whose config changed (a value in any
-# conf/ file they use); the model's sources are inputs, so a model change
-# reruns them all.
+# conf/ file they use); so is a digest of the model's sources, so a change to
+# the model reruns them all (and a checkout of the same code reruns none).
 
-MODEL_SOURCES = sorted(glob.glob(os.path.join(ROOT, "model", "*.py")))
+MODEL_DIGEST = source_digest(sorted(glob.glob(os.path.join(ROOT, "model", "*.py"))))
 
 
 rule simulate_point:
     input:
-        MODEL_SOURCES,
         script=os.path.join(ROOT, "pipelines", "simulate_point.py"),
     output:
         timeseries="results/{study}/{point}/timeseries.parquet",
@@ -16,5 +15,6 @@ rule simulate_point:
         config="results/{study}/{point}/config.yaml",
     params:
         config=lambda w: PLAN.configs[w.study][w.point],
+        model=MODEL_DIGEST,
     script:
         "simulate_point.py"

@@ -88,7 +88,7 @@ def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
         raise StudyError(f"{where}: the axis has no values; expected e.g. 'a,b,c', 'range(6, 11)' or a list")
     if isinstance(raw, list):
         values = list(raw)
-    elif isinstance(raw, (dict,)):
+    elif isinstance(raw, dict):
         raise StudyError(f"{where}={raw!r}: expected sweep text or a list of values, not a mapping")
     else:
         try:
@@ -227,8 +227,13 @@ class Resolver:
                     f"{study.path}: axes.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
                     f"expected one of {options}"
                 )
-        group_overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
-        cfg = self._base((f"scenario={study.scenario}", *group_overrides)).copy()
+        overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
+        if "scenario" not in point.values:  # a scenario axis overrides the study's scenario
+            overrides = (f"scenario={study.scenario}", *overrides)
+        try:
+            cfg = self._base(overrides).copy()
+        except Exception as exc:  # a broken file in conf/, named by Hydra's message
+            raise StudyError(f"{study.path}: composing {list(overrides)}: {str(exc).splitlines()[0]}") from None
         for key, value in scalars:
             self._set(cfg, study, key, value)
         try:

@@ -117,6 +117,13 @@ def test_scenario_sets_the_run_definition(conf):
     assert (resolved.scenario.name, resolved.sim.duration_s) == ("endurance_4h", 14400.0)
 
 
+def test_a_scenario_axis_runs_each_point_in_its_scenario(conf):
+    write_study(conf, "runs", "axes:\n  scenario: reference, endurance_4h\n")
+    _, configs = load(conf)
+    durations = [OmegaConf.create(y).sim.duration_s for y in configs["runs"].values()]
+    assert durations == [1000.0, 14400.0]
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [
