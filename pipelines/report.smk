@@ -1,4 +1,5 @@
 # The paper's tables and figures, one table and figure per study, and the report.
+# (Snakemake reruns a job when its own script changes; `code` names a module it imports.)
 
 
 rule scope_figures:
@@ -6,7 +7,6 @@ rule scope_figures:
     input:
         timeseries=f"results/{PLAN.reference}/base/timeseries.parquet",
         report_conf=os.path.join(CONF, "report.yaml"),
-        code=os.path.join(ROOT, "pipelines", "figures.py"),
     output:
         [f"report/figures/{name}.png" for name in SCOPE_FIGURES],
     script:
@@ -19,7 +19,7 @@ rule study_report:
         summary="results/{study}/summary.parquet",
         published=os.path.join(CONF, "published.yaml"),
         report_conf=os.path.join(CONF, "report.yaml"),
-        code=os.path.join(ROOT, "pipelines", "figures.py"),
+        code=os.path.join(ROOT, "pipelines", "tables.py"),
     output:
         figure="report/figures/study_{study}.png",
         csv="report/tables/study_{study}.csv",
@@ -37,7 +37,6 @@ rule paper_tables:
         **PLAN.paper_table_inputs(),
         reference_config=f"results/{PLAN.reference}/base/config.yaml",
         published=os.path.join(CONF, "published.yaml"),
-        code=os.path.join(ROOT, "pipelines", "tables.py"),
     output:
         **{f"{name}_{ext}": f"report/tables/{name}.{ext}" for name in PAPER_TABLES for ext in ("csv", "md")},
     script:
@@ -54,7 +53,6 @@ rule report:
         study_figures=[f"report/figures/study_{s}.png" for s in PLAN.studies],
         summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
         report_conf=os.path.join(CONF, "report.yaml"),
-        code=os.path.join(ROOT, "pipelines", "report.py"),
     params:
         studies=lambda w: {n: (s.description, s.scenario, s.mode, list(s.axes), len(s.points))
                            for n, s in PLAN.studies.items()},

@@ -113,13 +113,12 @@ def paper_table(spec: Dict[str, Any], df: pd.DataFrame, base_value: Any, default
                 source: str) -> tuple[pd.DataFrame, List[Dict[str, Any]]]:
     """(the table with paper and ours side by side, its comparison rows)."""
     axis = spec["axis"]
-    ours = {c["column"] + ("_rel_base" if c.get("relative_to_base") else ""): ours_column(df, c, axis, base_value)
-            for c in spec["columns"]}
+    ours = [ours_column(df, c, axis, base_value) for c in spec["columns"]]
     rows, comparisons = [], []
     for x, paper_values in spec["rows"].items():
         hit = _row_of(df, axis, x)
         row = {spec["axis_label"]: x}
-        for (name, series), col, paper in zip(ours.items(), spec["columns"], paper_values):
+        for series, col, paper in zip(ours, spec["columns"], paper_values):
             mine = float(series.loc[hit.name]) if hit is not None else math.nan
             row[f"{col['label']} paper"] = paper
             row[f"{col['label']} ours"] = mine
@@ -203,6 +202,6 @@ if __name__ == "__main__":
     sm = globals()["snakemake"]
     with open(sm.input.published) as fh:
         published = yaml.safe_load(fh)
-    reserved = {"reference_config", "published", "code"}
+    reserved = {"reference_config", "published"}
     summaries = {k: pd.read_parquet(v) for k, v in sm.input.items() if k not in reserved}
     build_paper_tables(published, summaries, OmegaConf.load(sm.input.reference_config), dict(sm.output.items()))
