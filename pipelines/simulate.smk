@@ -7,8 +7,6 @@ MODEL_DIGEST = source_digest(sorted(glob.glob(os.path.join(ROOT, "model", "*.py"
 
 
 rule simulate_point:
-    input:
-        script=os.path.join(ROOT, "pipelines", "simulate_point.py"),
     output:
         timeseries="results/{study}/{point}/timeseries.parquet",
         summary="results/{study}/{point}/summary.json",
