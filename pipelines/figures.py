@@ -203,11 +203,11 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
                 label = "ours" if key is None else ", ".join(f"{k}={v}" for k, v in zip(axes[1:], np.atleast_1d(key)))
                 ax.plot(xs[idx], y[idx], "o-", ms=4, label=label)
             if col in marks:
-                mx = [0.0 if x is None else float(x) for x, _ in marks[col]]
-                ax.plot(mx, [v for _, v in marks[col]], "x", color=PAPER_COLOR, ms=7, mew=1.6, label="paper")
+                ax.plot([float(x) for x, _ in marks[col]], [v for _, v in marks[col]], "x", color=PAPER_COLOR,
+                        ms=7, mew=1.6, label="paper")
             ax.set_title(labels.get(col, col))
             _no_magnified_noise(ax, y)
-            ax.set_xlabel(axis or "")
+            ax.set_xlabel(axis)
             if ticks is not None:
                 ax.set_xticks(range(len(ticks)), ticks)
             elif len(set(xs)) <= 12:
@@ -221,27 +221,24 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
 
 
 if __name__ == "__main__":
-    import os
-
-    import yaml
     from omegaconf import OmegaConf
 
+    from pipelines.plan import by_stem
+    from pipelines.studies import read_yaml
+
     sm = globals()["snakemake"]
-    with open(sm.input.report_conf) as fh:
-        report_conf = yaml.safe_load(fh)
+    report_conf = read_yaml(sm.input.report_conf)
     if sm.rule == "scope_figures":
         from model import cycle, to_config
         from model.io import read_metadata
 
         ts = pd.read_parquet(sm.input.timeseries)
         cfg = to_config(OmegaConf.create(read_metadata(sm.input.timeseries)["model.config"]))
-        names = [os.path.splitext(os.path.basename(p))[0] for p in sm.output]
-        scope_figures(ts, cycle.from_config(cfg.cycle), dict(zip(names, sm.output)))
+        scope_figures(ts, cycle.from_config(cfg.cycle), by_stem(sm.output))
     else:
         from pipelines.tables import study_table
 
-        with open(sm.input.published) as fh:
-            published = yaml.safe_load(fh)
+        published = read_yaml(sm.input.published)
         summary = pd.read_parquet(sm.input.summary)
         study_figure(summary, sm.params.axes, report_conf["study_figure"]["columns"], report_conf["labels"],
                      published, sm.wildcards.study, sm.params.description, sm.output.figure)

@@ -11,11 +11,9 @@ import os
 from dataclasses import dataclass
 from typing import Any, Dict, List
 
-import yaml
+from .studies import Study, StudyError, load, read_yaml
 
-from .studies import Study, StudyError, load
-
-__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "source_digest"]
+__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem", "source_digest"]
 
 # The paper's seven scopes (Fig. 1 to 7) and the two extra views of the pack.
 SCOPE_FIGURES = (
@@ -34,9 +32,13 @@ def source_digest(paths: List[str]) -> str:
     return h.hexdigest()
 
 
+def by_stem(paths: List[str], prefix: str = "") -> Dict[str, str]:
+    """Output files keyed by their name without folder, extension and prefix ("study_")."""
+    return {os.path.splitext(os.path.basename(p))[0][len(prefix):]: p for p in paths}
+
+
 def _read(path: str) -> Dict[str, Any]:
-    with open(path) as fh:
-        return yaml.safe_load(fh) or {}
+    return read_yaml(path) or {}
 
 
 @dataclass(frozen=True)
@@ -88,9 +90,9 @@ class Plan:
         return out
 
     def paper_table_inputs(self) -> Dict[str, str]:
-        """The study summaries behind Tables 4 to 6 and the headline comparison."""
+        """The study summaries behind Tables 2 to 6 and the headline comparison."""
         names = {t["study"] for t in self.published["tables"].values()}
-        names |= {h["study"] for h in self.published["headline"]}
+        names |= {h["study"] for h in self.published["headline"]} | {self.reference}
         return {n: f"results/{n}/summary.parquet" for n in sorted(names)}
 
     def axes(self, study: str) -> Dict[str, Dict[str, Any]]:

@@ -91,19 +91,15 @@ def build(tables: Dict[str, str], figures: Dict[str, str], captions: Dict[str, s
     return "\n".join(out).rstrip() + "\n"
 
 
-def _by_name(paths: List[str], prefix: str = "") -> Dict[str, str]:
-    return {os.path.splitext(os.path.basename(p))[0][len(prefix):]: p for p in paths}
-
-
 if __name__ == "__main__":
-    import yaml
+    from pipelines.plan import by_stem
+    from pipelines.studies import read_yaml
 
     sm = globals()["snakemake"]
-    with open(sm.input.report_conf) as fh:
-        report_conf = yaml.safe_load(fh)
-    tables = _by_name(sm.input.tables)
+    report_conf = read_yaml(sm.input.report_conf)
+    tables = by_stem(sm.input.tables)
     comparison = pd.read_csv(sm.input.comparison)
-    text = build(tables, _by_name(sm.input.figures), report_conf["figures"],
-                 _by_name(sm.input.study_tables, "study_"), _by_name(sm.input.study_figures, "study_"),
+    text = build(tables, by_stem(sm.input.figures), report_conf["figures"],
+                 by_stem(sm.input.study_tables, "study_"), by_stem(sm.input.study_figures, "study_"),
                  sm.params.studies, sm.params.scenarios, comparison)
     write_text(text, sm.output[0])

@@ -37,6 +37,8 @@ rule paper_tables:
         **PLAN.paper_table_inputs(),
         reference_config=f"results/{PLAN.reference}/base/config.yaml",
         published=os.path.join(CONF, "published.yaml"),
+    params:
+        reference=PLAN.reference,
     output:
         **{f"{name}_{ext}": f"report/tables/{name}.{ext}" for name in PAPER_TABLES for ext in ("csv", "md")},
     script:

@@ -57,12 +57,6 @@ class Study:
     axes: Dict[str, List[Any]]
     points: Tuple[Point, ...]
 
-    def point(self, point_id: str) -> Point:
-        for p in self.points:
-            if p.id == point_id:
-                return p
-        raise KeyError(f"study {self.name!r} has no point {point_id!r}")
-
 
 # --------------------------------------------------------------------------
 # axis values
@@ -138,7 +132,8 @@ def expand(axes: Dict[str, List[Any]], mode: str, path: str = "<study>") -> List
 # study files
 
 
-def _read_yaml(path: str) -> Any:
+def read_yaml(path: str) -> Any:
+    """A YAML file of conf/; a syntax error names the file."""
     try:
         with open(path) as fh:
             return yaml.safe_load(fh)
@@ -149,7 +144,7 @@ def _read_yaml(path: str) -> Any:
 def read_study(path: str, conf_dir: str) -> Study:
     """Parse and check the shape of one study file (not yet its values against the model)."""
     name = os.path.splitext(os.path.basename(path))[0]
-    doc = _read_yaml(path)
+    doc = read_yaml(path)
     path = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
     if not _NAME.match(name):
         raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
@@ -268,7 +263,7 @@ class Resolver:
         return OmegaConf.to_yaml(self.config(study, point), resolve=True)
 
 
-def load(conf_dir: str, only: Optional[List[str]] = None) -> Tuple[Dict[str, Study], Dict[str, Dict[str, str]]]:
+def load(conf_dir: str) -> Tuple[Dict[str, Study], Dict[str, Dict[str, str]]]:
     """Every study of conf/study/ and the resolved YAML config of each of its points.
 
     Returns (studies by name, {study: {point id: config YAML}}). Raises
@@ -276,11 +271,6 @@ def load(conf_dir: str, only: Optional[List[str]] = None) -> Tuple[Dict[str, Stu
     """
     folder = os.path.join(conf_dir, "study")
     names = available(conf_dir, "study")
-    if only is not None:
-        missing = [n for n in only if n not in names]
-        if missing:
-            raise StudyError(f"study {missing[0]!r} is not in {folder}/; expected one of {names}")
-        names = [n for n in names if n in only]
     resolver = Resolver(conf_dir)
     studies, configs = {}, {}
     for name in names:

@@ -165,10 +165,13 @@ def headline(published: Dict[str, Any], summaries: Dict[str, pd.DataFrame]) -> L
     return out
 
 
-def build_paper_tables(published: Dict[str, Any], summaries: Dict[str, pd.DataFrame], config,
+def build_paper_tables(published: Dict[str, Any], summaries: Dict[str, pd.DataFrame], reference: str, config,
                        outputs: Dict[str, str]) -> pd.DataFrame:
-    """Write Tables 2 to 6 and paper_comparison (CSV and Markdown); return the comparison."""
-    ref = summaries[published["headline"][0]["study"]].iloc[0]
+    """Write Tables 2 to 6 and paper_comparison (CSV and Markdown); return the comparison.
+
+    reference: the one-point study whose resolved config is `config` (Tables 2 and 3, base values).
+    """
+    ref = summaries[reference].iloc[0]
     t2 = parameter_table(published["table2"], config, ref, ["parameter", "symbol", "paper", "unit"])
     write_table(t2, outputs["table2_csv"], outputs["table2_md"], published["table2"]["title"])
     t3 = parameter_table(published["table3"], config, ref, ["parameter", "base", "paper", "unit"])
@@ -197,11 +200,10 @@ def study_table(df: pd.DataFrame, axes: List[str], columns: List[str], csv_path:
 
 
 if __name__ == "__main__":
-    import yaml
+    from pipelines.studies import read_yaml
 
     sm = globals()["snakemake"]
-    with open(sm.input.published) as fh:
-        published = yaml.safe_load(fh)
     reserved = {"reference_config", "published"}
     summaries = {k: pd.read_parquet(v) for k, v in sm.input.items() if k not in reserved}
-    build_paper_tables(published, summaries, OmegaConf.load(sm.input.reference_config), dict(sm.output.items()))
+    build_paper_tables(read_yaml(sm.input.published), summaries, sm.params.reference,
+                       OmegaConf.load(sm.input.reference_config), dict(sm.output.items()))
