@@ -6,9 +6,10 @@
 # new one there and the next run simulates its points, aggregates them and
 # adds its table and figure to the report. Rules live in pipelines/*.smk,
 # the code they run in pipelines/*.py, the physics in model/.
+# profiles/default/ sets how a run restarts after a kill.
 
-import glob
 import os
+import subprocess
 import sys
 
 from snakemake.utils import min_version
@@ -17,10 +18,22 @@ min_version("9.0")
 
 ROOT = workflow.basedir
 sys.path.insert(0, ROOT)
-# Rule scripts run in their own Python processes and import model/ and pipelines/.
-os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)
 
-from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError, source_digest  # noqa: E402
+
+# Rule scripts run in their own Python processes and import model/ and
+# pipelines/ as installed (pip install -e .): from this checkout, or the jobs
+# would run another copy's code. Asked of a fresh interpreter, as a job would.
+IMPORTED_FROM = subprocess.run(
+    [sys.executable, "-c", "import os, model; print(os.path.dirname(os.path.dirname(model.__file__)))"],
+    capture_output=True, text=True, cwd=os.path.dirname(ROOT),
+).stdout.strip()
+if not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os.path.realpath(ROOT):
+    sys.exit(f"Setup error: {sys.executable} imports the project from {IMPORTED_FROM or 'nowhere'}, not from "
+             f"{ROOT}; run: pip install -c requirements.lock -e {ROOT}")
+
+from model.io import remove_stale_temporaries  # noqa: E402
+from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError  # noqa: E402
+from pipelines.provenance import model_digest  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).
 CONF = os.path.abspath(config.get("conf", os.path.join(ROOT, "conf")))
@@ -28,15 +41,24 @@ try:
     PLAN = Plan.load(CONF)
 except StudyError as exc:
     sys.exit(f"Study error: {exc}")
+# Software for every rule: the pinned environment (used with --use-conda).
+ENV = os.path.join(ROOT, "pipelines", "envs", "pipeline.yaml")
 
 wildcard_constraints:
     study=r"[A-Za-z0-9_-]+",
     point=r"[^/]+",
 
 
+onstart:
+    # A job killed by SIGKILL cannot delete its temporary file; an hour-old one is nobody's.
+    for path in remove_stale_temporaries(["results", "report"], older_than_s=3600):
+        print(f"removed a temporary file left by a killed job: {path}")
+
+
 rule all:
     input:
         "report/README.md",
+        "report/provenance.md",
 
 
 include: "pipelines/simulate.smk"

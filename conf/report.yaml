@@ -44,3 +44,12 @@ figures:
   fig7_energy: "Fig. 7. Cumulative energy drawn from the pack (Eq. 14)."
   current: "Current scope: pack current (positive = discharge)."
   modules: "Per-module SOC and voltage of the series modules (identical unless battery.spread gives the cells a spread)."
+
+# How figures are written. Both stamps are fixed so that the same data gives
+# the same bytes: SVG element ids are salted hashes, PDF dates fall back to
+# SOURCE_DATE_EPOCH. Series longer than figure_data_max_points are decimated
+# (every k-th sample and the last) in figures/data/<name>.csv.
+render:
+  svg_hashsalt: ebaja-powertrain
+  source_date_epoch: 0
+  figure_data_max_points: 300

@@ -6,6 +6,7 @@ from typing import Any, Dict, List
 import pandas as pd
 
 from model.io import write_parquet
+from pipelines import joblog, provenance
 
 
 def summary_table(summary_paths: List[str], axes: Dict[str, Dict[str, Any]]) -> pd.DataFrame:
@@ -32,10 +33,11 @@ def run(inputs: List[str], output: str, axes: Dict[str, Dict[str, Any]], study: 
     df = summary_table(inputs, axes)
     axis_keys = list(next(iter(axes.values()), {}))
     write_parquet(df, output, {"study": study, "scenario": scenario, "description": description,
-                               "axes": json.dumps(axis_keys)})
+                               "axes": json.dumps(axis_keys), **provenance.as_metadata()})
 
 
 if __name__ == "__main__":
     sm = globals()["snakemake"]
+    joblog.start(sm)
     run(list(sm.input), sm.output[0], sm.params.axes, sm.wildcards.study, sm.params.scenario,
         sm.params.description)

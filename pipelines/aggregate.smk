@@ -10,5 +10,9 @@ rule aggregate_study:
         axes=lambda w: PLAN.axes(w.study),
         scenario=lambda w: PLAN.studies[w.study].scenario,
         description=lambda w: PLAN.studies[w.study].description,
+    log:
+        "results/logs/aggregate_study/{study}.log",
+    conda:
+        ENV
     script:
         "aggregate.py"

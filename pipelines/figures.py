@@ -1,10 +1,16 @@
 """Figures: the paper's scopes from the reference run, and one figure per study.
 
-PNG output is byte-identical run after run: the Agg renderer, matplotlib's
-bundled fonts and no timestamp or version in the file's metadata.
+Every figure is byte-identical run after run: the Agg renderer, matplotlib's
+bundled fonts, no timestamp or version in the file's metadata (PNG, SVG or
+PDF), a fixed SVG hash salt and a fixed SOURCE_DATE_EPOCH. Beside each figure
+goes the data it plots (``figures/data/<name>.csv``), so the reproducibility
+check can say which series moved and by how much, and can still check a
+figure on its data where other library versions change its pixels.
 """
 
 import math
+import os
+from dataclasses import dataclass
 from typing import Any, Dict, List, Optional
 
 import matplotlib
@@ -15,7 +21,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from model.cycle import DriveCycle  # noqa: E402
-from model.io import atomic_path  # noqa: E402
+from model.io import atomic_path, write_csv  # noqa: E402
 from pipelines.studies import format_value  # noqa: E402
 
 STYLE = {
@@ -37,10 +43,69 @@ STYLE = {
 REF_COLOR, OURS_COLOR, PAPER_COLOR = "0.55", "tab:blue", "black"
 
 
-def save(fig, path: str) -> None:
+# Per format, the metadata keys that would carry a date or a version.
+NO_STAMPS = {
+    "png": {"Software": None},
+    "svg": {"Date": None, "Creator": None},
+    "pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
+}
+
+
+@dataclass(frozen=True)
+class Render:
+    """How figures are written (conf/report.yaml, key ``render``)."""
+
+    svg_hashsalt: str
+    source_date_epoch: int
+    data_max_points: int      # per plotted series in figures/data/*.csv; longer series are decimated
+
+    @classmethod
+    def from_conf(cls, conf: Dict[str, Any]) -> "Render":
+        r = conf["render"]
+        return cls(str(r["svg_hashsalt"]), int(r["source_date_epoch"]), int(r["figure_data_max_points"]))
+
+
+def data_path(figure_path: str) -> str:
+    """figures/<name>.png -> figures/data/<name>.csv"""
+    folder, name = os.path.split(figure_path)
+    return os.path.join(folder, "data", os.path.splitext(name)[0] + ".csv")
+
+
+def _decimated(n: int, max_points: int) -> np.ndarray:
+    """Every k-th sample and the last one: at most about max_points of n."""
+    step = max(1, math.ceil(n / max_points))
+    return np.unique(np.r_[np.arange(0, n, step), n - 1]) if n else np.arange(0)
+
+
+def figure_data(fig, max_points: int) -> pd.DataFrame:
+    """The plotted lines of a figure, read back from its artists: one row per (panel, series, point).
+
+    Reading the artists, not the frames that fed them, records what was drawn
+    (after any unit conversion or selection) with no second code path to keep in step.
+    """
+    rows = []
+    for panel, ax in enumerate(fig.axes):
+        title = (ax.get_ylabel() or ax.get_title()).replace("\n", " ")
+        for k, line in enumerate(ax.get_lines()):
+            label = line.get_label()
+            series = label if not label.startswith("_") else f"line {k}"
+            x = np.asarray(line.get_xdata(), dtype=float)
+            y = np.asarray(line.get_ydata(), dtype=float)
+            for i in _decimated(len(x), max_points):
+                rows.append((panel, title, series, int(i), x[i], y[i]))
+    return pd.DataFrame(rows, columns=["panel", "panel_title", "series", "point", "x", "y"])
+
+
+def save(fig, path: str, render: Render) -> None:
+    """The figure in the format its extension names, and its plotted data beside it."""
+    fmt = os.path.splitext(path)[1].lstrip(".").lower()
     fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png", metadata={"Software": None})
+    data = figure_data(fig, render.data_max_points)
+    # PDF's and PS's own dates fall back to this when the metadata does not drop them.
+    os.environ["SOURCE_DATE_EPOCH"] = str(render.source_date_epoch)
+    with matplotlib.rc_context({"svg.hashsalt": render.svg_hashsalt}), atomic_path(path) as tmp:
+        fig.savefig(tmp, format=fmt, metadata=NO_STAMPS.get(fmt))
+    write_csv(data, data_path(path))
     plt.close(fig)
 
 
@@ -62,7 +127,7 @@ def _trace(df: pd.DataFrame, column: str, ylabel: str, title: str, color: str = 
 # scopes of the reference run
 
 
-def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str]) -> None:
+def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str], render: Render) -> None:
     """Fig. 1 to 7, the current scope and the per-module view; paths: figure name -> file."""
     with plt.rc_context(STYLE):
         one = pd.DataFrame({"time_s": cycle.time_s, "speed_kmh": cycle.speed_mps * 3.6})
@@ -71,7 +136,7 @@ def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str]) ->
         ax.set_title(f"Drive cycle {cycle.name}: {cycle.duration_s:.0f} s, mean {cycle.mean_speed_kmh:.1f} km/h, "
                      f"peak {cycle.peak_speed_kmh:.1f} km/h, {cycle.distance_m / 1000:.2f} km")
         ax.set_ylim(bottom=0)
-        save(fig, paths["fig1_cycle"])
+        save(fig, paths["fig1_cycle"], render)
 
         fig, (ax, ax_err) = plt.subplots(2, 1, sharex=True, figsize=(8.0, 4.6), height_ratios=(3, 1))
         ax.plot(df["time_s"], df["speed_ref_kmh"], color=REF_COLOR, lw=2.2, label="reference")
@@ -84,7 +149,7 @@ def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str]) ->
         ax_err.plot(df["time_s"], err, color="tab:red", lw=0.9)
         ax_err.set_ylabel("ref - actual\n(km/h)")
         _time_axis(ax_err, df)
-        save(fig, paths["fig2_velocity"])
+        save(fig, paths["fig2_velocity"], render)
 
         fig, ax = _trace(df, "soc", "SOC (-)", "State of charge and distance")
         ax2 = ax.twinx()
@@ -93,7 +158,7 @@ def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str]) ->
         ax2.grid(False)
         ax2.spines["right"].set_visible(True)
         ax.set_ylabel("SOC (-)", color=OURS_COLOR)
-        save(fig, paths["fig3_soc_distance"])
+        save(fig, paths["fig3_soc_distance"], render)
 
         fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(8.0, 4.6))
         a1.plot(df["time_s"], df["soc_range_km"], color=OURS_COLOR)
@@ -102,18 +167,18 @@ def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str]) ->
         a2.plot(df["time_s"], df["range_energy_km"], color="tab:green")
         a2.set_ylabel("energy-based (km)")
         _time_axis(a2, df)
-        save(fig, paths["fig4_range"])
+        save(fig, paths["fig4_range"], render)
 
         fig, _ = _trace(df, "voltage_v", "pack voltage (V)", "Pack terminal voltage")
-        save(fig, paths["fig5_voltage"])
+        save(fig, paths["fig5_voltage"], render)
         fig, ax = _trace(df, "motor_torque_nm", "torque (N m)", "Motor torque")
         ax.axhline(0, color="0.3", lw=0.6)
-        save(fig, paths["fig6_torque"])
+        save(fig, paths["fig6_torque"], render)
         fig, _ = _trace(df, "energy_kwh", "energy (kWh)", "Cumulative energy drawn from the pack")
-        save(fig, paths["fig7_energy"])
+        save(fig, paths["fig7_energy"], render)
         fig, ax = _trace(df, "current_a", "pack current (A)", "Pack current (positive = discharge)")
         ax.axhline(0, color="0.3", lw=0.6)
-        save(fig, paths["current"])
+        save(fig, paths["current"], render)
 
         modules = sorted({int(c.split("_")[1]) for c in df.columns if c.startswith("module_") and c.endswith("_soc")})
         fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(8.0, 4.6))
@@ -125,7 +190,7 @@ def scope_figures(df: pd.DataFrame, cycle: DriveCycle, paths: Dict[str, str]) ->
         a1.legend(ncol=len(modules), loc="upper right")
         a2.set_ylabel("module voltage (V)")
         _time_axis(a2, df)
-        save(fig, paths["modules"])
+        save(fig, paths["modules"], render)
 
 
 # --------------------------------------------------------------------------
@@ -160,7 +225,7 @@ def _no_magnified_noise(ax, y: np.ndarray) -> None:
 
 
 def ratio_figure(row: pd.Series, marks: Dict[str, List[tuple]], labels: Dict[str, str], description: str,
-                 path: str) -> None:
+                 path: str, render: Render) -> None:
     """A study of one point: each published number it has, as ours / paper (1 = the paper's value)."""
     items = [(labels.get(c, c), float(row[c]), v) for c, pts in marks.items() for _, v in pts if c in row.index]
     with plt.rc_context(STYLE):
@@ -174,16 +239,16 @@ def ratio_figure(row: pd.Series, marks: Dict[str, List[tuple]], labels: Dict[str
         ax.set_xlabel("ours / paper")
         ax.grid(axis="y", visible=False)
         ax.set_title(description)
-        save(fig, path)
+        save(fig, path, render)
 
 
 def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: Dict[str, str],
-                 published: Dict[str, Any], study: str, description: str, path: str) -> None:
+                 published: Dict[str, Any], study: str, description: str, path: str, render: Render) -> None:
     """A panel per column against the first axis, a line per value of the other axes, paper values as crosses."""
     axis = axes[0] if axes else None
     marks = paper_marks(published, study, axis)
     if axis is None:
-        ratio_figure(df.iloc[0], marks, labels, description, path)
+        ratio_figure(df.iloc[0], marks, labels, description, path, render)
         return
     wanted = list(dict.fromkeys([*columns, *marks]))
     panels = [c for c in wanted if c in df.columns and pd.to_numeric(df[c], errors="coerce").notna().any()]
@@ -217,29 +282,32 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
         for ax in list(grid.flat)[len(panels):]:
             ax.set_visible(False)
         fig.suptitle(description, fontsize=11)
-        save(fig, path)
+        save(fig, path, render)
 
 
 if __name__ == "__main__":
     from omegaconf import OmegaConf
 
+    from pipelines import joblog
     from pipelines.plan import by_stem
     from pipelines.studies import read_yaml
 
     sm = globals()["snakemake"]
+    joblog.start(sm)
     report_conf = read_yaml(sm.input.report_conf)
+    render = Render.from_conf(report_conf)
     if sm.rule == "scope_figures":
         from model import cycle, to_config
         from model.io import read_metadata
 
         ts = pd.read_parquet(sm.input.timeseries)
         cfg = to_config(OmegaConf.create(read_metadata(sm.input.timeseries)["model.config"]))
-        scope_figures(ts, cycle.from_config(cfg.cycle), by_stem(sm.output))
+        scope_figures(ts, cycle.from_config(cfg.cycle), by_stem(sm.output.figures), render)
     else:
         from pipelines.tables import study_table
 
         published = read_yaml(sm.input.published)
         summary = pd.read_parquet(sm.input.summary)
         study_figure(summary, sm.params.axes, report_conf["study_figure"]["columns"], report_conf["labels"],
-                     published, sm.wildcards.study, sm.params.description, sm.output.figure)
+                     published, sm.wildcards.study, sm.params.description, sm.output.figure, render)
         study_table(summary, sm.params.axes, report_conf["study_table"]["columns"], sm.output.csv, sm.output.md)

@@ -6,14 +6,13 @@ a bad study file stops the run before any job starts.
 
 from __future__ import annotations
 
-import hashlib
 import os
 from dataclasses import dataclass
 from typing import Any, Dict, List
 
 from .studies import Study, StudyError, load, read_yaml
 
-__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem", "source_digest"]
+__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem"]
 
 # The paper's seven scopes (Fig. 1 to 7) and the two extra views of the pack.
 SCOPE_FIGURES = (
@@ -21,15 +20,6 @@ SCOPE_FIGURES = (
     "fig6_torque", "fig7_energy", "current", "modules",
 )
 PAPER_TABLES = ("table2", "table3", "table4", "table5", "table6", "paper_comparison")
-
-
-def source_digest(paths: List[str]) -> str:
-    """SHA-256 over the names and contents of source files: changes with the code, not with mtimes."""
-    h = hashlib.sha256()
-    for path in paths:
-        with open(path, "rb") as fh:
-            h.update(os.path.basename(path).encode() + b"\0" + fh.read() + b"\0")
-    return h.hexdigest()
 
 
 def by_stem(paths: List[str], prefix: str = "") -> Dict[str, str]:

@@ -1,4 +1,5 @@
 # The paper's tables and figures, one table and figure per study, and the report.
+# Each figure's plotted data goes beside it, in report/figures/data/<name>.csv.
 # (Snakemake reruns a job when its own script changes; `code` names a module it imports.)
 
 
@@ -8,7 +9,12 @@ rule scope_figures:
         timeseries=f"results/{PLAN.reference}/base/timeseries.parquet",
         report_conf=os.path.join(CONF, "report.yaml"),
     output:
-        [f"report/figures/{name}.png" for name in SCOPE_FIGURES],
+        figures=[f"report/figures/{name}.png" for name in SCOPE_FIGURES],
+        data=[f"report/figures/data/{name}.csv" for name in SCOPE_FIGURES],
+    log:
+        "results/logs/scope_figures.log",
+    conda:
+        ENV
     script:
         "figures.py"
 
@@ -22,11 +28,16 @@ rule study_report:
         code=os.path.join(ROOT, "pipelines", "tables.py"),
     output:
         figure="report/figures/study_{study}.png",
+        data="report/figures/data/study_{study}.csv",
         csv="report/tables/study_{study}.csv",
         md="report/tables/study_{study}.md",
     params:
         axes=lambda w: list(PLAN.studies[w.study].axes),
         description=lambda w: PLAN.studies[w.study].description,
+    log:
+        "results/logs/study_report/{study}.log",
+    conda:
+        ENV
     script:
         "figures.py"
 
@@ -41,6 +52,10 @@ rule paper_tables:
         reference=PLAN.reference,
     output:
         **{f"{name}_{ext}": f"report/tables/{name}.{ext}" for name in PAPER_TABLES for ext in ("csv", "md")},
+    log:
+        "results/logs/paper_tables.log",
+    conda:
+        ENV
     script:
         "tables.py"
 
@@ -61,5 +76,28 @@ rule report:
         scenarios=PLAN.scenarios(),
     output:
         "report/README.md",
+    log:
+        "results/logs/report.log",
+    conda:
+        ENV
     script:
         "report.py"
+
+
+rule provenance:
+    """report/provenance.md: the commit and packages behind every result (from the Parquet metadata).
+
+    Kept out of README.md on purpose: a commit id differs from build to build,
+    while README.md and every table and figure must not.
+    """
+    input:
+        timeseries=[f for s in PLAN.studies for f in PLAN.point_files(s, "timeseries.parquet")],
+        summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
+    output:
+        "report/provenance.md",
+    log:
+        "results/logs/provenance.log",
+    conda:
+        ENV
+    script:
+        "provenance_report.py"

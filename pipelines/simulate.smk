@@ -3,7 +3,7 @@
 # conf/ file they use); so is a digest of the model's sources, so a change to
 # the model reruns them all (and a checkout of the same code reruns none).
 
-MODEL_DIGEST = source_digest(sorted(glob.glob(os.path.join(ROOT, "model", "*.py"))))
+MODEL_DIGEST = model_digest(ROOT)
 
 
 rule simulate_point:
@@ -14,5 +14,9 @@ rule simulate_point:
     params:
         config=lambda w: PLAN.configs[w.study][w.point],
         model=MODEL_DIGEST,
+    log:
+        "results/logs/simulate_point/{study}/{point}.log",
+    conda:
+        ENV
     script:
         "simulate_point.py"

@@ -1,11 +1,10 @@
 """Rule simulate_point: run the core model on one point's resolved config.
 
 Writes the point's timeseries (its config in the Parquet metadata, key
-``model.config``), its summary (the core's headline figures, the analytic
+``model.config``, and its provenance, key ``provenance``), its summary (the core's headline figures, the analytic
 design figures and the range to cut-off) and the config as YAML.
 """
 
-import logging
 import math
 from typing import Any, Dict
 
@@ -14,6 +13,7 @@ from omegaconf import OmegaConf
 import model
 from model import design
 from model.io import write_json, write_parquet, write_text
+from pipelines import joblog, provenance
 
 
 def point_summary(result: model.Result) -> Dict[str, Any]:
@@ -26,13 +26,14 @@ def point_summary(result: model.Result) -> Dict[str, Any]:
 
 def run(config_yaml: str, timeseries: str, summary: str, config: str, study: str, point: str) -> None:
     result = model.simulate(OmegaConf.create(config_yaml))
-    write_parquet(result.timeseries, timeseries, {"model.config": config_yaml, "study": study, "point": point})
+    write_parquet(result.timeseries, timeseries, {"model.config": config_yaml, "study": study, "point": point,
+                                                  **provenance.as_metadata()})
     write_json({"study": study, "point": point, **point_summary(result)}, summary)
     write_text(config_yaml, config)
 
 
 if __name__ == "__main__":
     sm = globals()["snakemake"]
-    logging.basicConfig(level=logging.INFO, format=f"[{sm.wildcards.study}/{sm.wildcards.point}] %(message)s")
+    joblog.start(sm)
     run(sm.params.config, sm.output.timeseries, sm.output.summary, sm.output.config,
         sm.wildcards.study, sm.wildcards.point)

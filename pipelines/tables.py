@@ -11,7 +11,7 @@ from typing import Any, Dict, List, Optional
 import pandas as pd
 from omegaconf import OmegaConf
 
-from model.io import atomic_path
+from model.io import atomic_path, write_csv
 
 # --------------------------------------------------------------------------
 # formatting
@@ -40,8 +40,7 @@ def markdown(df: pd.DataFrame, title: Optional[str] = None) -> str:
 
 
 def write_table(df: pd.DataFrame, csv_path: str, md_path: str, title: Optional[str] = None) -> None:
-    with atomic_path(csv_path) as tmp:
-        df.to_csv(tmp, index=False, lineterminator="\n")
+    write_csv(df, csv_path)
     with atomic_path(md_path) as tmp:
         with open(tmp, "w") as fh:
             fh.write(markdown(df, title))
@@ -200,9 +199,11 @@ def study_table(df: pd.DataFrame, axes: List[str], columns: List[str], csv_path:
 
 
 if __name__ == "__main__":
+    from pipelines import joblog
     from pipelines.studies import read_yaml
 
     sm = globals()["snakemake"]
+    joblog.start(sm)
     reserved = {"reference_config", "published"}
     summaries = {k: pd.read_parquet(v) for k, v in sm.input.items() if k not in reserved}
     build_paper_tables(read_yaml(sm.input.published), summaries, sm.params.reference,

@@ -10,7 +10,7 @@ import pytest
 import yaml
 from conftest import ROOT
 
-from model.io import read_metadata
+from model.io import TEMP_SUFFIX, read_metadata
 
 SUMMARY_KEYS = ["energy_kwh", "energy_traction_kwh", "energy_regen_kwh", "charge_ah", "distance_km",
                 "specific_energy_wh_per_km", "soc_initial", "soc_final", "range_linear_km_final",
@@ -53,4 +53,4 @@ def test_app_writes_cell_states_on_request(run_dir):
 
 
 def test_app_leaves_no_temporary_files(run_dir):
-    assert not [p for p in os.listdir(run_dir) if p.startswith(".tmp-")]
+    assert not [p for p in os.listdir(run_dir) if p.endswith(TEMP_SUFFIX)]

@@ -1,7 +1,9 @@
 """Tables and figures of the report: verdicts against the paper, paper tables, byte-stable figures."""
 
 import math
+import time
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -69,9 +71,46 @@ def test_markdown_cells_show_five_significant_digits_and_a_dash_for_nan():
     assert "| – | – |" in md
 
 
+RENDER = figures.Render(svg_hashsalt="test", source_date_epoch=0, data_max_points=500)
+
+
+def draw_mass_study(mass_study, path, render=RENDER):
+    figures.study_figure(mass_study, ["vehicle.mass_kg"], ["energy_kwh"], {}, {"tables": {}}, "mass",
+                         "Mass", str(path), render)
+
+
 def test_a_study_figure_is_byte_identical_when_drawn_twice(tmp_path, mass_study):
     paths = [tmp_path / "a.png", tmp_path / "b.png"]
     for p in paths:
-        figures.study_figure(mass_study, ["vehicle.mass_kg"], ["energy_kwh"], {}, {"tables": {}}, "mass",
-                             "Mass", str(p))
+        draw_mass_study(mass_study, p)
     assert paths[0].read_bytes() == paths[1].read_bytes()
+
+
+@pytest.mark.parametrize("fmt, stamp", [("svg", b"<dc:date>"), ("pdf", b"/CreationDate"), ("png", b"Software")])
+def test_a_figure_carries_no_date_or_version_and_is_byte_identical_a_second_later(tmp_path, mass_study, fmt,
+                                                                                 stamp):
+    first, second = tmp_path / f"a.{fmt}", tmp_path / f"b.{fmt}"
+    draw_mass_study(mass_study, first)
+    time.sleep(1.1)   # a date stamp, had one been written, would now differ
+    draw_mass_study(mass_study, second)
+    assert stamp not in first.read_bytes()
+    assert first.read_bytes() == second.read_bytes()
+
+
+def test_a_figure_writes_the_data_it_plots_beside_it(tmp_path, mass_study):
+    draw_mass_study(mass_study, tmp_path / "study_mass.png")
+    data = pd.read_csv(tmp_path / "data" / "study_mass.csv")
+    energy = data[data["panel_title"] == "energy_kwh"]
+    assert list(energy["x"]) == list(mass_study["vehicle.mass_kg"])
+    assert list(energy["y"]) == pytest.approx(list(mass_study["energy_kwh"]), rel=1e-9)
+
+
+def test_figure_data_decimates_a_long_series_keeping_its_last_point():
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    ax.plot(np.arange(10001.0), np.arange(10001.0) ** 2)
+    data = figures.figure_data(fig, max_points=500)
+    plt.close(fig)
+    assert len(data) <= 501
+    assert data["x"].iloc[-1] == 10000.0 and data["y"].iloc[-1] == 1e8

@@ -1,0 +1,20 @@
+# The reproducibility check: `python -m pipelines.repro check` rebuilds the
+# whole paper from a clean results/ in a scratch folder and compares it with
+# the committed report/ (see pipelines/repro.py and the README).
+baseline: report          # the reference: the committed report/ and its manifest.json
+build: .repro/build       # scratch work folder for the clean rebuild (git-ignored)
+diff: .repro/diff         # where a failed check writes its summary and difference images
+
+# Files of report/ that differ from build to build by design: provenance.md
+# names the commit that built the results.
+skip: [provenance.md]
+
+# When bytes differ, the data decide how much moved. Under the baseline's own
+# package versions any difference in bytes fails; under other versions a
+# figure or table passes if its data agree within these tolerances
+# (|new - baseline| <= abs + rel * |baseline|).
+tolerance:
+  figure_data: {rel: 1.0e-6, abs: 1.0e-9}    # the plotted series, figures/data/*.csv
+  table_cells: {rel: 1.0e-6, abs: 1.0e-12}   # numbers as printed in tables/*.csv
+
+max_listed: 8             # moved cells or series listed per file (the count is always given)

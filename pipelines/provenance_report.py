@@ -1,0 +1,66 @@
+"""Rule provenance: report/provenance.md, the code and packages behind every result.
+
+Read from the ``provenance`` key that every Parquet output carries in its
+metadata, so it names the commit that computed each number, which need not
+be the commit that last ran Snakemake (an unchanged point is not rerun).
+"""
+
+import json
+from collections import defaultdict
+from typing import Dict, List
+
+from model.io import read_metadata, write_text
+from pipelines import provenance
+
+HEADER = """\
+# Provenance
+
+Which code and which packages computed the results behind this report, read
+from the `provenance` key of each Parquet file's metadata:
+
+```python
+json.loads(pyarrow.parquet.read_schema(path).metadata[b"provenance"])
+```
+
+This is the one file of `report/` that the reproducibility check skips: a
+commit id differs from build to build, while every table and figure must not.
+"""
+
+
+def _short(commit) -> str:
+    return commit[:12] if commit else "not a git checkout"
+
+
+def build(records: Dict[str, dict]) -> str:
+    """records: output path -> its provenance."""
+    by_code: Dict[tuple, List[str]] = defaultdict(list)
+    by_packages: Dict[str, List[str]] = defaultdict(list)
+    for path, p in sorted(records.items()):
+        c = p["code"]
+        tree = {True: "modified", False: "clean", None: "unknown"}[c["git_dirty"]]
+        by_code[(_short(c["git_commit"]), tree, c["model_digest"][:12])].append(path)
+        by_packages[json.dumps(p["packages"], sort_keys=True)].append(path)
+    out = [HEADER, "## Code", "", "| git commit | tracked files | model/ digest | outputs |", "|---|---|---|---|"]
+    out += [f"| `{commit}` | {tree} | `{digest}` | {len(paths)} |" for (commit, tree, digest), paths in by_code.items()]
+    out += ["", "## Packages", ""]
+    sets = [json.loads(k) for k in by_packages]
+    names = list(sets[0]) if sets else []
+    out += ["| package | " + " | ".join(f"set {i + 1} ({len(v)} outputs)" for i, v in enumerate(by_packages.values()))
+            + " |", "|---|" + "---|" * len(sets)]
+    out += [f"| {name} | " + " | ".join(str(s.get(name)) for s in sets) + " |" for name in names]
+    if len(by_code) > 1 or len(sets) > 1:
+        out += ["", "## Per output", "", "| output | git commit | packages |", "|---|---|---|"]
+        keys = list(by_packages)
+        for path, p in sorted(records.items()):
+            key = json.dumps(p["packages"], sort_keys=True)
+            out.append(f"| `{path}` | `{_short(p['code']['git_commit'])}` | set {keys.index(key) + 1} |")
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    from pipelines import joblog
+
+    sm = globals()["snakemake"]
+    joblog.start(sm)
+    paths = [*sm.input.timeseries, *sm.input.summaries]
+    write_text(build({p: json.loads(read_metadata(p)[provenance.KEY]) for p in paths}), sm.output[0])

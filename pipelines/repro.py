@@ -1,0 +1,399 @@
+"""The reproducibility check: rebuild the paper from scratch and prove it unchanged.
+
+    python -m pipelines.repro check     # rebuild from a clean results/, compare with report/
+    python -m pipelines.repro accept    # rebuild, make that the new report/ and manifest
+
+The committed ``report/`` is the reference and ``report/manifest.json`` holds
+the sha256 of each of its files and the package versions that built them.
+The check runs the whole workflow in a scratch folder (conf/repro.yaml,
+``build``) and compares file by file:
+
+* equal bytes: nothing moved;
+* different bytes: the data say what moved. A table is compared cell by
+  cell (``tables/*.csv``), a figure series by series (``figures/data/*.csv``,
+  the plotted data), and a side-by-side difference image is written for a
+  figure (conf/repro.yaml, ``diff``).
+
+Under the baseline's own package versions any difference in bytes fails the
+check; under other versions a file passes when its data agree within the
+stated tolerances, since a renderer update may move pixels but not numbers.
+"""
+
+import argparse
+import difflib
+import hashlib
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
+
+import pandas as pd
+
+from model.io import write_text
+from pipelines import provenance
+from pipelines.studies import read_yaml
+
+ROOT = provenance.ROOT
+MANIFEST = "manifest.json"
+
+
+@dataclass(frozen=True)
+class Settings:
+    """conf/repro.yaml, paths resolved against the project root."""
+
+    baseline: str
+    build: str
+    diff: str
+    skip: Tuple[str, ...]
+    figure_tol: Tuple[float, float]   # (rel, abs)
+    table_tol: Tuple[float, float]
+    max_listed: int
+    conf_dir: str
+
+    @classmethod
+    def load(cls, conf_dir: str = os.path.join(ROOT, "conf"), root: str = ROOT) -> "Settings":
+        path = os.path.join(conf_dir, "repro.yaml")
+        c = read_yaml(path)
+
+        def tol(key: str) -> Tuple[float, float]:
+            t = c["tolerance"][key]
+            rel, abs_ = float(t["rel"]), float(t["abs"])
+            if rel < 0 or abs_ < 0:
+                raise ValueError(f"{path}: tolerance.{key}={t}: expected rel >= 0 and abs >= 0")
+            return rel, abs_
+
+        return cls(os.path.join(root, c["baseline"]), os.path.join(root, c["build"]), os.path.join(root, c["diff"]),
+                   tuple(c.get("skip", [])), tol("figure_data"), tol("table_cells"), int(c["max_listed"]),
+                   os.path.abspath(conf_dir))
+
+
+# --------------------------------------------------------------------------
+# manifest
+
+
+def sha256(path: str) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def hashes(report_dir: str, skip: Tuple[str, ...]) -> Dict[str, str]:
+    """Relative path -> sha256 of every file of a report folder but the manifest and `skip`."""
+    out = {}
+    for folder, dirs, files in os.walk(report_dir):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+        for name in sorted(files):
+            rel = os.path.relpath(os.path.join(folder, name), report_dir)
+            if name.startswith(".") or rel == MANIFEST or rel in skip:
+                continue
+            out[rel] = sha256(os.path.join(folder, name))
+    return dict(sorted(out.items()))
+
+
+def read_manifest(report_dir: str) -> Dict:
+    path = os.path.join(report_dir, MANIFEST)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no baseline manifest; create one with: python -m pipelines.repro accept")
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def write_manifest(report_dir: str, skip: Tuple[str, ...]) -> Dict:
+    manifest = {
+        "about": "sha256 of every table, figure, figure-data file and the report document of this folder, "
+                 "and the packages that built them; written by `python -m pipelines.repro accept`",
+        "packages": provenance.packages(),
+        "files": hashes(report_dir, skip),
+    }
+    write_text(json.dumps(manifest, indent=1) + "\n", os.path.join(report_dir, MANIFEST))
+    return manifest
+
+
+# --------------------------------------------------------------------------
+# comparing the data behind a file
+
+
+def _moved(new: float, old: float, tol: Tuple[float, float]) -> bool:
+    if math.isnan(new) and math.isnan(old):
+        return False
+    rel, abs_ = tol
+    return not abs(new - old) <= abs_ + rel * abs(old)
+
+
+def _relative(new: float, old: float) -> str:
+    return f" ({(new - old) / abs(old):+.3%})" if old and math.isfinite(old) and math.isfinite(new) else ""
+
+
+def _number(text: str) -> Optional[float]:
+    try:
+        return float(text) if text.strip() not in ("", "–") else math.nan
+    except ValueError:
+        return None
+
+
+def compare_table(old_csv: str, new_csv: str, tol: Tuple[float, float]) -> List[str]:
+    """One line per moved cell, named by its row (first column) and column."""
+    old = pd.read_csv(old_csv, dtype=str, keep_default_na=False)
+    new = pd.read_csv(new_csv, dtype=str, keep_default_na=False)
+    if list(old.columns) != list(new.columns) or len(old) != len(new):
+        return [f"shape changed: {len(old)} rows x {list(old.columns)} -> {len(new)} rows x {list(new.columns)}"]
+    out = []
+    for i in range(len(old)):
+        row = f"row {i + 1} ({old.columns[0]}={old.iat[i, 0]})"
+        for j, col in enumerate(old.columns):
+            a, b = old.iat[i, j], new.iat[i, j]
+            if a == b:
+                continue
+            x, y = _number(a), _number(b)
+            if x is not None and y is not None:
+                if _moved(y, x, tol):
+                    out.append(f"{row}, {col}: {a or 'NaN'} -> {b or 'NaN'}{_relative(y, x)}")
+            else:
+                out.append(f"{row}, {col}: {a!r} -> {b!r}")
+    return out
+
+
+def compare_figure_data(old_csv: str, new_csv: str, tol: Tuple[float, float]) -> List[str]:
+    """One line per moved series: its panel, largest change and where."""
+    key = ["panel", "panel_title", "series", "point"]
+    old, new = (pd.read_csv(p).fillna({"panel_title": "", "series": ""}) for p in (old_csv, new_csv))
+    both = old.merge(new, on=key, how="outer", suffixes=("_old", "_new"), indicator=True)
+    out = []
+    for (panel, title, series), g in both.groupby(key[:3], sort=False):
+        where = f"panel {panel} '{title}', series '{series}'"
+        if (g["_merge"] != "both").any():
+            out.append(f"{where}: {len(old[(old.panel == panel) & (old.series == series)])} -> "
+                       f"{len(new[(new.panel == panel) & (new.series == series)])} points")
+            continue
+        for axis in ("y", "x"):
+            a, b = g[f"{axis}_old"].to_numpy(float), g[f"{axis}_new"].to_numpy(float)
+            moved = [k for k in range(len(a)) if _moved(b[k], a[k], tol)]
+            if moved:
+                k = max(moved, key=lambda m: abs(b[m] - a[m]))
+                at = f"x={g['x_old'].iat[k]:.6g}" if axis == "y" else f"point {g['point'].iat[k]}"
+                out.append(f"{where}: {axis} moved at {len(moved)} of {len(a)} points, most at {at}: "
+                           f"{a[k]:.6g} -> {b[k]:.6g}{_relative(b[k], a[k])}")
+                break   # a moved x moves every y with it: say it once
+    return out
+
+
+def difference_image(old_png: str, new_png: str, out_png: str) -> None:
+    """Baseline, rebuild and the changed pixels (red on a faded baseline), side by side."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.image as mpimg
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    a, b = mpimg.imread(old_png)[..., :3], mpimg.imread(new_png)[..., :3]
+    panels = [("baseline (report/)", a), ("rebuild", b)]
+    if a.shape == b.shape:
+        changed = np.abs(a - b).max(axis=2) > 0
+        faded = 0.75 + 0.25 * a.mean(axis=2, keepdims=True).repeat(3, axis=2)
+        faded[changed] = (0.85, 0.1, 0.1)
+        panels.append((f"changed pixels: {changed.mean():.2%}", faded))
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 6.0 * a.shape[0] / a.shape[1] + 0.6))
+    for ax, (title, img) in zip(axes, panels):
+        ax.imshow(img)
+        ax.set_title(title, fontsize=11)
+        ax.axis("off")
+    fig.suptitle(os.path.basename(old_png))
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(out_png), exist_ok=True)
+    fig.savefig(out_png, metadata={"Software": None})
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------
+# the check
+
+
+@dataclass
+class Finding:
+    """One figure, table or document that moved (or was only re-rendered)."""
+
+    name: str                        # "figure fig7_energy", "table table4", "README.md"
+    files: List[str]
+    details: List[str] = field(default_factory=list)
+    fails: bool = True
+
+
+@dataclass
+class Comparison:
+    findings: List[Finding]
+    same_packages: bool
+    baseline_packages: Dict[str, Optional[str]]
+    n_files: int
+
+    @property
+    def passed(self) -> bool:
+        return not any(f.fails for f in self.findings)
+
+
+def artifact(rel: str) -> Tuple[str, Optional[str]]:
+    """A report file's figure or table, and the file that holds its data."""
+    parts = rel.split("/")
+    stem = os.path.splitext(parts[-1])[0]
+    if parts[0] == "figures":
+        return f"figure {stem}", f"figures/data/{stem}.csv"
+    if parts[0] == "tables":
+        return f"table {stem}", f"tables/{stem}.csv"
+    return rel, None
+
+
+def changed_lines(old_path: str, new_path: str) -> List[str]:
+    """The -/+ lines of a text file's diff, without context."""
+    with open(old_path) as fa, open(new_path) as fb:
+        diff = difflib.unified_diff(fa.read().splitlines(), fb.read().splitlines(), n=0, lineterm="")
+        return [line for line in diff if line[:1] in "+-" and line[:3] not in ("+++", "---")]
+
+
+def _data_moves(data: str, old_path: str, new_path: str, settings: Settings) -> List[str]:
+    if data.startswith("figures/"):
+        return compare_figure_data(old_path, new_path, settings.figure_tol)
+    return compare_table(old_path, new_path, settings.table_tol)
+
+
+def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optional[str] = None) -> Comparison:
+    """Every figure and table whose files differ from the manifest, and what moved in its data."""
+    manifest = read_manifest(baseline_dir)
+    old, new = manifest["files"], hashes(new_dir, settings.skip)
+    same_packages = manifest.get("packages") == provenance.packages()
+    differing = sorted(p for p in set(old) | set(new) if old.get(p) != new.get(p))
+    groups: Dict[str, List[str]] = {}
+    for rel in differing:
+        groups.setdefault(artifact(rel)[0], []).append(rel)
+    findings = []
+    for name, files in groups.items():
+        details, data_moved = [], False
+        data = artifact(files[0])[1]
+        for rel in files:
+            if rel not in new or rel not in old:
+                details.append(f"{rel}: {'not built' if rel not in new else 'not in the baseline'}")
+                data_moved = True
+        if data in files and data in old and data in new:
+            moves = _data_moves(data, os.path.join(baseline_dir, data), os.path.join(new_dir, data), settings)
+            details += moves or [f"bytes differ, every value of {data} within tolerance"]
+            data_moved |= bool(moves)
+        elif data is not None and data not in files:
+            details.append(f"bytes differ, its data ({data}) are identical")
+        if data is None and files[0] in old and files[0] in new:   # README.md: the tables' numbers, as text
+            lines = changed_lines(os.path.join(baseline_dir, files[0]), os.path.join(new_dir, files[0]))
+            details += [f"{len(lines)} changed line(s) (see the tables for the numbers)", *lines]
+        for rel in files:
+            if diff_dir and rel.endswith(".png") and rel in old and rel in new:
+                out = os.path.join(diff_dir, rel)
+                difference_image(os.path.join(baseline_dir, rel), os.path.join(new_dir, rel), out)
+                details.append(f"difference image: {os.path.relpath(out, ROOT) if out.startswith(ROOT) else out}")
+        findings.append(Finding(name, files, details, fails=data_moved or same_packages))
+    if not same_packages and any(f.fails for f in findings):
+        for f in findings:   # the report document repeats the tables: it moved if they did
+            f.fails |= f.name == "README.md"
+    order = {"figure": 0, "table": 1}
+    findings.sort(key=lambda f: (order.get(f.name.split()[0], 2), f.name))
+    return Comparison(findings, same_packages, manifest.get("packages", {}), len(old))
+
+
+def summary(c: Comparison, max_listed: int, width: int = 160) -> str:
+    now = provenance.packages()
+    pkgs = "the baseline's package versions" if c.same_packages else (
+        "other package versions than the baseline's ("
+        + ", ".join(f"{k} {v} -> {now.get(k)}" for k, v in c.baseline_packages.items() if now.get(k) != v)
+        + "), so files are judged on their data")
+    lines = [f"Compared the {c.n_files} files of the baseline's manifest under {pkgs}."]
+    if not c.findings:
+        return "\n".join(lines + ["Every figure, table and the report are byte-identical to the baseline: PASS"])
+    for f in c.findings:
+        shown = f.details[:max_listed] + ([f"... and {len(f.details) - max_listed} more"]
+                                          if len(f.details) > max_listed else [])
+        lines.append(f"{'MOVED' if f.fails else 'same '} {f.name}  [{', '.join(f.files)}]")
+        lines += [f"        {d if len(d) <= width else d[:width - 3] + '...'}" for d in shown]
+    failing = [f.name for f in c.findings if f.fails]
+    if failing:
+        lines += [f"FAIL: {len(failing)} of the report's figures, tables and documents moved: {', '.join(failing)}",
+                  "If the change is deliberate, accept it: python -m pipelines.repro accept"]
+    else:
+        lines.append("PASS: bytes differ under other package versions, every value within tolerance")
+    return "\n".join(lines)
+
+
+def build(settings: Settings, cores: int, quiet: bool = False) -> str:
+    """The whole workflow in the scratch folder from a clean results/; returns the new report folder."""
+    if os.path.exists(settings.build):
+        shutil.rmtree(settings.build)
+    os.makedirs(settings.build)
+    cmd = [sys.executable, "-m", "snakemake", "-s", os.path.join(ROOT, "Snakefile"), "-d", settings.build,
+           "--cores", str(cores), "--config", f"conf={settings.conf_dir}"]
+    run = subprocess.run(cmd, capture_output=quiet, text=True)
+    if run.returncode != 0:
+        raise RuntimeError(f"the rebuild failed (exit {run.returncode}): {' '.join(cmd)}\n{run.stderr or ''}")
+    return os.path.join(settings.build, "report")
+
+
+def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False) -> Comparison:
+    stale = baseline_drift(settings)
+    if stale:
+        raise RuntimeError(
+            f"{settings.baseline} no longer matches its {MANIFEST} ({', '.join(stale[:5])}"
+            f"{' ...' if len(stale) > 5 else ''}): it was rebuilt after the baseline was accepted. Restore it "
+            f"with `git checkout {os.path.relpath(settings.baseline, ROOT)}`, or accept it: "
+            "python -m pipelines.repro accept")
+    new_dir = build(settings, cores, quiet) if rebuild else os.path.join(settings.build, "report")
+    if os.path.exists(settings.diff):
+        shutil.rmtree(settings.diff)
+    result = compare(settings.baseline, new_dir, settings, settings.diff)
+    write_text(summary(result, max_listed=10 ** 6, width=10 ** 6) + "\n", os.path.join(settings.diff, "summary.txt"))
+    return result
+
+
+def baseline_drift(settings: Settings) -> List[str]:
+    """Files of the baseline folder whose bytes no longer match its manifest."""
+    listed = read_manifest(settings.baseline)["files"]
+    now = hashes(settings.baseline, settings.skip)
+    return sorted(p for p in set(listed) | set(now) if listed.get(p) != now.get(p))
+
+
+def accept(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False) -> Dict:
+    """The rebuild becomes the baseline: report/ replaced by it, and a new manifest."""
+    new_dir = build(settings, cores, quiet) if rebuild else os.path.join(settings.build, "report")
+    staged = settings.baseline.rstrip("/") + ".accepting"
+    shutil.rmtree(staged, ignore_errors=True)
+    shutil.copytree(new_dir, staged)
+    manifest = write_manifest(staged, settings.skip)
+    shutil.rmtree(settings.baseline, ignore_errors=True)
+    os.replace(staged, settings.baseline)
+    return manifest
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m pipelines.repro", description=__doc__.split("\n\n")[0])
+    parser.add_argument("command", choices=["check", "accept"])
+    parser.add_argument("--cores", type=int, default=2)
+    parser.add_argument("--no-rebuild", action="store_true",
+                        help="use the last rebuild in the scratch folder instead of building again")
+    parser.add_argument("--conf", default=os.path.join(ROOT, "conf"), help="config tree (default: conf/)")
+    args = parser.parse_args(argv)
+    settings = Settings.load(args.conf)
+    try:
+        if args.command == "accept":
+            manifest = accept(settings, args.cores, rebuild=not args.no_rebuild)
+            print(f"accepted: {len(manifest['files'])} files of {settings.baseline} and its {MANIFEST}; commit them")
+            return 0
+        result = check(settings, args.cores, rebuild=not args.no_rebuild)
+    except (RuntimeError, FileNotFoundError) as exc:
+        print(f"repro: {exc}", file=sys.stderr)
+        return 2
+    print(summary(result, settings.max_listed))
+    print(f"(full list: {os.path.join(settings.diff, 'summary.txt')})")
+    return 0 if result.passed else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

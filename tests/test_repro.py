@@ -1,0 +1,169 @@
+"""The reproducibility check: manifests, what it says moved, and a rebuild of a small paper."""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import matplotlib
+import pandas as pd
+import pytest
+from conftest import ROOT
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from pipelines import figures, provenance, repro  # noqa: E402
+
+RENDER = figures.Render(svg_hashsalt="test", source_date_epoch=0, data_max_points=300)
+
+
+def settings(tmp_path, conf_dir=None):
+    return repro.Settings(baseline=str(tmp_path / "report"), build=str(tmp_path / "build"),
+                          diff=str(tmp_path / "diff"), skip=("provenance.md",), figure_tol=(1e-6, 1e-9),
+                          table_tol=(1e-6, 1e-12), max_listed=8, conf_dir=str(conf_dir or tmp_path / "conf"))
+
+
+def tiny_report(folder, energy_end=0.118, cell="1.5385"):
+    """A report of one figure (with its data) and one table."""
+    fig, ax = plt.subplots()
+    ax.plot([0.0, 500.0, 1000.0], [0.0, 0.06, energy_end], label="energy")
+    ax.set_ylabel("energy (kWh)")
+    figures.save(fig, str(folder / "figures" / "fig7_energy.png"), RENDER)
+    (folder / "tables").mkdir(parents=True, exist_ok=True)
+    (folder / "tables" / "table4.csv").write_text(f"G_r,E_total (kWh) ours\n6,{cell}\n8,1.5385\n")
+    (folder / "tables" / "table4.md").write_text(f"| G_r | E |\n|---|---|\n| 6 | {cell} |\n")
+    (folder / "README.md").write_text(f"# Report\n\nEnergy {cell} kWh.\n")
+    (folder / "provenance.md").write_text("commit abc\n")
+
+
+@pytest.fixture
+def baseline(tmp_path):
+    folder = tmp_path / "report"
+    tiny_report(folder)
+    repro.write_manifest(str(folder), ("provenance.md",))
+    return folder
+
+
+def test_the_manifest_lists_every_file_but_itself_and_the_skipped_ones(baseline):
+    files = json.loads((baseline / "manifest.json").read_text())["files"]
+    assert sorted(files) == ["README.md", "figures/data/fig7_energy.csv", "figures/fig7_energy.png",
+                             "tables/table4.csv", "tables/table4.md"]
+    assert files["README.md"] == repro.sha256(str(baseline / "README.md"))
+
+
+def test_the_manifest_records_the_package_versions_that_built_the_baseline(baseline):
+    assert json.loads((baseline / "manifest.json").read_text())["packages"] == provenance.packages()
+
+
+def test_an_identical_rebuild_passes_with_no_findings(tmp_path, baseline):
+    tiny_report(tmp_path / "new")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    assert result.passed and result.findings == []
+
+
+def test_a_moved_table_cell_is_named_by_its_row_column_and_change(tmp_path, baseline):
+    tiny_report(tmp_path / "new", cell="1.5443")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    table = next(f for f in result.findings if f.name == "table table4")
+    assert table.fails
+    assert table.details == ["row 1 (G_r=6), E_total (kWh) ours: 1.5385 -> 1.5443 (+0.377%)"]
+    assert not result.passed
+
+
+def test_a_table_cell_that_moves_within_tolerance_is_reported_but_does_not_move(tmp_path):
+    old, new = tmp_path / "a.csv", tmp_path / "b.csv"
+    old.write_text("x,y\n1,2.0\n")
+    new.write_text("x,y\n1,2.000000001\n")
+    assert repro.compare_table(str(old), str(new), (1e-6, 0.0)) == []
+    assert repro.compare_table(str(old), str(new), (1e-12, 0.0)) != []
+
+
+def test_a_moved_series_is_named_by_panel_and_series_with_its_largest_change(tmp_path, baseline):
+    tiny_report(tmp_path / "new", energy_end=0.12)
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path), str(tmp_path / "diff"))
+    fig = next(f for f in result.findings if f.name == "figure fig7_energy")
+    assert fig.fails
+    assert fig.details[0] == ("panel 0 'energy (kWh)', series 'energy': y moved at 1 of 3 points, most at x=1000: "
+                              "0.118 -> 0.12 (+1.695%)")
+
+
+def test_a_moved_figure_gets_a_difference_image(tmp_path, baseline):
+    tiny_report(tmp_path / "new", energy_end=0.12)
+    repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path), str(tmp_path / "diff"))
+    image = tmp_path / "diff" / "figures" / "fig7_energy.png"
+    assert image.stat().st_size > 10_000
+
+
+def test_under_other_package_versions_a_figure_whose_data_agree_passes(tmp_path, baseline):
+    manifest = json.loads((baseline / "manifest.json").read_text())
+    manifest["packages"]["matplotlib"] = "0.0"
+    manifest["files"]["figures/fig7_energy.png"] = "0" * 64   # as if rendered differently
+    (baseline / "manifest.json").write_text(json.dumps(manifest))
+    tiny_report(tmp_path / "new")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    assert [f.name for f in result.findings] == ["figure fig7_energy"]
+    assert result.passed
+    assert "matplotlib 0.0 ->" in repro.summary(result, 8)
+
+
+def test_under_the_baselines_own_versions_different_bytes_fail_even_if_the_data_agree(tmp_path, baseline):
+    manifest = json.loads((baseline / "manifest.json").read_text())
+    manifest["files"]["figures/fig7_energy.png"] = "0" * 64
+    (baseline / "manifest.json").write_text(json.dumps(manifest))
+    tiny_report(tmp_path / "new")
+    assert not repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path)).passed
+
+
+def test_a_file_missing_from_the_rebuild_fails(tmp_path, baseline):
+    tiny_report(tmp_path / "new")
+    os.remove(tmp_path / "new" / "tables" / "table4.md")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    assert not result.passed
+    assert "tables/table4.md: not built" in result.findings[0].details
+
+
+def test_a_baseline_edited_after_it_was_accepted_is_refused_before_rebuilding(tmp_path, baseline):
+    (baseline / "tables" / "table4.csv").write_text("G_r,E\n6,9\n")
+    with pytest.raises(RuntimeError, match="no longer matches its manifest.json .*tables/table4.csv"):
+        repro.check(settings(tmp_path))
+
+
+# --------------------------------------------------------------------------
+# the whole workflow, on a short version of the paper
+
+
+@pytest.fixture
+def short_conf(tmp_path):
+    """conf/ with every scenario cut to 60 s: the same DAG, a few seconds of simulation."""
+    conf = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), conf)
+    for path in (conf / "scenario").glob("*.yaml"):
+        path.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", path.read_text()))
+    return conf
+
+
+def test_a_clean_rebuild_reproduces_the_accepted_report_and_a_changed_value_is_named(tmp_path, short_conf):
+    s = repro.Settings.load(str(short_conf), root=str(tmp_path))
+    repro.accept(s, quiet=True)
+    assert (tmp_path / "report" / "manifest.json").exists()
+
+    again = repro.check(s, quiet=True)   # a second clean build, byte for byte
+    assert again.passed and again.findings == [], repro.summary(again, 8)
+
+    study = short_conf / "study" / "vehicle_mass.yaml"
+    study.write_text(study.read_text().replace("285, 300", "285, 310"))
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-s", os.path.join(ROOT, "Snakefile"), "-d", s.build,
+                          "--cores", "2", "--config", f"conf={short_conf}"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    moved = repro.check(s, rebuild=False)
+    assert not moved.passed
+    names = {f.name for f in moved.findings if f.fails}
+    assert {"figure study_vehicle_mass", "table table5", "table study_vehicle_mass"} <= names
+    assert "figure fig7_energy" not in names           # the reference run did not change
+    table5 = next(f for f in moved.findings if f.name == "table table5")
+    assert any(d.startswith("row 5 (Mass (kg)=300)") for d in table5.details), table5.details
+    assert os.path.exists(os.path.join(s.diff, "summary.txt"))
+    assert pd.read_csv(tmp_path / "report" / "tables" / "table5.csv").shape[0] == 5
