@@ -50,8 +50,8 @@ wildcard_constraints:
 
 
 onstart:
-    # A job killed by SIGKILL cannot delete its temporary file; an hour-old one is nobody's.
-    for path in remove_stale_temporaries(["results", "report"], older_than_s=3600):
+    # A job killed by SIGKILL cannot delete its temporary file; it goes once its writer is gone.
+    for path in remove_stale_temporaries(["results", "report"]):
         print(f"removed a temporary file left by a killed job: {path}")
 
 

@@ -6,7 +6,6 @@ import json
 import math
 import os
 import tempfile
-import time
 from contextlib import contextmanager
 from typing import Any, Dict, Iterable, Iterator, List, Optional
 
@@ -21,13 +20,14 @@ TEMP_SUFFIX = ".tmp"
 def atomic_path(path: str) -> Iterator[str]:
     """A temporary path beside `path`, renamed onto it only if the block succeeds.
 
-    The temporary name is hidden and ends in ``.tmp``, never in the output's
-    own extension, so a glob for ``*.parquet`` cannot pick up a file that a
-    killed process left half-written.
+    The temporary name is hidden, carries the writer's process id and ends in
+    ``.tmp``, never in the output's own extension, so a glob for ``*.parquet``
+    cannot pick up a file that a killed process left half-written.
     """
     directory = os.path.dirname(os.path.abspath(path))
     os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=TEMP_SUFFIX, dir=directory)
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.{os.getpid()}.", suffix=TEMP_SUFFIX,
+                               dir=directory)
     os.close(fd)
     try:
         yield tmp
@@ -37,21 +37,30 @@ def atomic_path(path: str) -> Iterator[str]:
             os.remove(tmp)
 
 
-def remove_stale_temporaries(directories: Iterable[str], older_than_s: float) -> List[str]:
+def _writer_alive(name: str) -> bool:
+    """Whether the process named in a temporary file's name still runs."""
+    try:
+        pid = int(name[: -len(TEMP_SUFFIX)].split(".")[-2])
+        os.kill(pid, 0)
+    except (ValueError, IndexError, ProcessLookupError):
+        return False
+    except PermissionError:   # someone else's live process
+        return True
+    return True
+
+
+def remove_stale_temporaries(directories: Iterable[str]) -> List[str]:
     """Delete what SIGKILL left of atomic_path's temporaries (no `finally` runs then).
 
-    Only files older than `older_than_s` go: a younger one may belong to a run
-    still writing it.
+    A temporary whose writer still runs is left alone: it belongs to a live job.
     """
     removed = []
-    cutoff = time.time() - older_than_s
     for directory in directories:
         for root, _, files in os.walk(directory):
             for name in files:
-                path = os.path.join(root, name)
-                if name.startswith(".") and name.endswith(TEMP_SUFFIX) and os.path.getmtime(path) < cutoff:
-                    os.remove(path)
-                    removed.append(path)
+                if name.startswith(".") and name.endswith(TEMP_SUFFIX) and not _writer_alive(name):
+                    os.remove(os.path.join(root, name))
+                    removed.append(os.path.join(root, name))
     return sorted(removed)
 
 
