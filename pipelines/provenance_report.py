@@ -22,8 +22,9 @@ from the `provenance` key of each Parquet file's metadata:
 json.loads(pyarrow.parquet.read_schema(path).metadata[b"provenance"])
 ```
 
-This is the one file of `report/` that the reproducibility check skips: a
-commit id differs from build to build, while every table and figure must not.
+This is the one file of `report/` that the reproducibility check skips, and
+the one not committed: a commit id differs from build to build, while every
+table and figure must not.
 """
 
 

@@ -109,6 +109,7 @@ def write_manifest(report_dir: str, skip: Tuple[str, ...]) -> Dict:
         "about": "sha256 of every table, figure, figure-data file and the report document of this folder, "
                  "and the packages that built them; written by `python -m pipelines.repro accept`",
         "packages": provenance.packages(),
+        "built_from": provenance.code_version(),
         "files": hashes(report_dir, skip),
     }
     write_text(json.dumps(manifest, indent=1) + "\n", os.path.join(report_dir, MANIFEST))
