@@ -2,17 +2,19 @@
 
 import json
 import os
+import platform
 import re
 import shutil
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
 import pytest
 from conftest import ROOT
 
 from model.io import read_metadata
-from pipelines import studies
+from pipelines import provenance, studies
 from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES
 
 
@@ -107,3 +109,17 @@ def test_changing_a_config_value_reruns_exactly_the_points_that_use_it(tmp_path,
     cell = conf / "battery" / "cell" / "simscape_default.yaml"
     cell.write_text(cell.read_text().replace("capacity_ah: 5.0", "capacity_ah: 5.5"))
     assert planned_jobs(snakemake(work, "-n", target, conf=conf).stdout)["simulate_point"] == 2
+
+
+def test_every_parquet_output_carries_its_provenance(tmp_path, conf):
+    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250\n")
+    work = tmp_path / "work"
+    assert snakemake(work, "results/tiny/summary.parquet", conf=conf).returncode == 0
+    for path in [work / "results" / "tiny" / "vehicle.mass_kg=250" / "timeseries.parquet",
+                 work / "results" / "tiny" / "summary.parquet"]:
+        p = json.loads(read_metadata(str(path))["provenance"])
+        assert re.fullmatch(r"[0-9a-f]{40}", p["code"]["git_commit"])
+        assert isinstance(p["code"]["git_dirty"], bool)
+        assert p["code"]["model_digest"] == provenance.model_digest()
+        assert p["packages"]["numpy"] == np.__version__ and p["packages"]["python"] == platform.python_version()
+    assert (work / "results" / "logs" / "simulate_point" / "tiny" / "vehicle.mass_kg=250.log").exists()
