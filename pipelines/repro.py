@@ -57,18 +57,25 @@ class Settings:
     @classmethod
     def load(cls, conf_dir: str = os.path.join(ROOT, "conf"), root: str = ROOT) -> "Settings":
         path = os.path.join(conf_dir, "repro.yaml")
-        c = read_yaml(path)
+        c = read_yaml(path) or {}
+
+        def get(key: str):
+            node = c
+            for part in key.split("."):
+                if not isinstance(node, dict) or part not in node:
+                    raise ValueError(f"{path}: {key} is missing; expected it as in the project's conf/repro.yaml")
+                node = node[part]
+            return node
 
         def tol(key: str) -> Tuple[float, float]:
-            t = c["tolerance"][key]
-            rel, abs_ = float(t["rel"]), float(t["abs"])
-            if rel < 0 or abs_ < 0:
-                raise ValueError(f"{path}: tolerance.{key}={t}: expected rel >= 0 and abs >= 0")
+            rel, abs_ = float(get(f"tolerance.{key}.rel")), float(get(f"tolerance.{key}.abs"))
+            if not (rel >= 0 and abs_ >= 0):
+                raise ValueError(f"{path}: tolerance.{key}={get(f'tolerance.{key}')}: expected rel >= 0 and abs >= 0")
             return rel, abs_
 
-        return cls(os.path.join(root, c["baseline"]), os.path.join(root, c["build"]), os.path.join(root, c["diff"]),
-                   tuple(c.get("skip", [])), tol("figure_data"), tol("table_cells"), int(c["max_listed"]),
-                   os.path.abspath(conf_dir))
+        return cls(os.path.join(root, get("baseline")), os.path.join(root, get("build")),
+                   os.path.join(root, get("diff")), tuple(c.get("skip", [])), tol("figure_data"),
+                   tol("table_cells"), int(get("max_listed")), os.path.abspath(conf_dir))
 
 
 # --------------------------------------------------------------------------
@@ -368,8 +375,13 @@ def accept(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool
     shutil.rmtree(staged, ignore_errors=True)
     shutil.copytree(new_dir, staged)
     manifest = write_manifest(staged, settings.skip)
-    shutil.rmtree(settings.baseline, ignore_errors=True)
+    # Swap by renames, so that an interruption leaves either the old or the new baseline in place.
+    old = settings.baseline.rstrip("/") + ".replaced"
+    shutil.rmtree(old, ignore_errors=True)
+    if os.path.exists(settings.baseline):
+        os.replace(settings.baseline, old)
     os.replace(staged, settings.baseline)
+    shutil.rmtree(old, ignore_errors=True)
     return manifest
 
 
@@ -381,14 +393,14 @@ def main(argv: Optional[List[str]] = None) -> int:
                         help="use the last rebuild in the scratch folder instead of building again")
     parser.add_argument("--conf", default=os.path.join(ROOT, "conf"), help="config tree (default: conf/)")
     args = parser.parse_args(argv)
-    settings = Settings.load(args.conf)
     try:
+        settings = Settings.load(args.conf)
         if args.command == "accept":
             manifest = accept(settings, args.cores, rebuild=not args.no_rebuild)
             print(f"accepted: {len(manifest['files'])} files of {settings.baseline} and its {MANIFEST}; commit them")
             return 0
         result = check(settings, args.cores, rebuild=not args.no_rebuild)
-    except (RuntimeError, FileNotFoundError) as exc:
+    except (RuntimeError, FileNotFoundError, ValueError) as exc:
         print(f"repro: {exc}", file=sys.stderr)
         return 2
     print(summary(result, settings.max_listed))

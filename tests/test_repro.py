@@ -167,3 +167,10 @@ def test_a_clean_rebuild_reproduces_the_accepted_report_and_a_changed_value_is_n
     assert any(d.startswith("row 5 (Mass (kg)=300)") for d in table5.details), table5.details
     assert os.path.exists(os.path.join(s.diff, "summary.txt"))
     assert pd.read_csv(tmp_path / "report" / "tables" / "table5.csv").shape[0] == 5
+
+
+def test_a_repro_config_without_a_tolerance_is_refused_naming_the_key(tmp_path):
+    (tmp_path / "repro.yaml").write_text("baseline: report\nbuild: b\ndiff: d\nmax_listed: 3\n"
+                                         "tolerance:\n  figure_data: {rel: 1.0e-6, abs: 0}\n")
+    with pytest.raises(ValueError, match="repro.yaml: tolerance.table_cells.rel is missing"):
+        repro.Settings.load(str(tmp_path))
