@@ -9,10 +9,10 @@ diff: .repro/diff         # where a failed check writes its summary and differen
 # names the commit that built the results.
 skip: [provenance.md]
 
-# When bytes differ, the data decide how much moved. Under the baseline's own
-# package versions any difference in bytes fails; under other versions a
-# figure or table passes if its data agree within these tolerances
-# (|new - baseline| <= abs + rel * |baseline|).
+# When bytes differ, the data decide how much moved. In the baseline's own
+# environment (Python, core packages, CPU: report/manifest.json) any
+# difference in bytes fails; in another, a figure or table passes if its data
+# agree within these tolerances (|new - baseline| <= abs + rel * |baseline|).
 tolerance:
   figure_data: {rel: 1.0e-6, abs: 1.0e-9}    # the plotted series, figures/data/*.csv
   table_cells: {rel: 1.0e-6, abs: 1.0e-12}   # numbers as printed in tables/*.csv

@@ -67,8 +67,35 @@ def packages() -> Dict[str, Optional[str]]:
     return out
 
 
+def cpu() -> Dict[str, str]:
+    """The processor, as far as it can change a result's last bits.
+
+    numba compiles the time loop for the host CPU (``llvm_cpu``) and NumPy
+    picks SIMD kernels by CPU features, so the same packages on another CPU
+    may round differently; bytes are only promised for the same CPU.
+    """
+    model = platform.processor()
+    try:
+        with open("/proc/cpuinfo") as fh:
+            model = next((line.split(":", 1)[1].strip() for line in fh if line.startswith("model name")), model)
+    except OSError:
+        pass
+    try:
+        import llvmlite.binding
+
+        llvm_cpu = llvmlite.binding.get_host_cpu_name()
+    except ImportError:
+        llvm_cpu = None
+    return {"machine": platform.machine(), "cpu": model, "llvm_cpu": llvm_cpu}
+
+
+def environment() -> Dict[str, Optional[str]]:
+    """What must be equal for byte-identical outputs: Python, the core packages and the CPU."""
+    return {**packages(), **cpu()}
+
+
 def collect(root: str = ROOT) -> Dict[str, Any]:
-    return {"code": code_version(root), "packages": packages(), "platform": platform.platform()}
+    return {"code": code_version(root), "packages": packages(), "cpu": cpu(), "platform": platform.platform()}
 
 
 def as_metadata(root: str = ROOT) -> Dict[str, str]:

@@ -4,7 +4,8 @@
     python -m pipelines.repro accept    # rebuild, make that the new report/ and manifest
 
 The committed ``report/`` is the reference and ``report/manifest.json`` holds
-the sha256 of each of its files and the package versions that built them.
+the sha256 of each of its files and the environment that built them (Python,
+the core packages, the CPU: see provenance.environment).
 The check runs the whole workflow in a scratch folder (conf/repro.yaml,
 ``build``) and compares file by file:
 
@@ -14,9 +15,10 @@ The check runs the whole workflow in a scratch folder (conf/repro.yaml,
   the plotted data), and a side-by-side difference image is written for a
   figure (conf/repro.yaml, ``diff``).
 
-Under the baseline's own package versions any difference in bytes fails the
-check; under other versions a file passes when its data agree within the
-stated tolerances, since a renderer update may move pixels but not numbers.
+In the baseline's own environment any difference in bytes fails the check;
+in another (other package versions, another CPU) a file passes when its data
+agree within the stated tolerances, since a renderer update may move pixels
+and another CPU the last bits of a number, but neither may move a result.
 """
 
 import argparse
@@ -114,8 +116,9 @@ def read_manifest(report_dir: str) -> Dict:
 def write_manifest(report_dir: str, skip: Tuple[str, ...]) -> Dict:
     manifest = {
         "about": "sha256 of every table, figure, figure-data file and the report document of this folder, "
-                 "and the packages that built them; written by `python -m pipelines.repro accept`",
-        "packages": provenance.packages(),
+                 "and the environment (packages, CPU) that built them; written by "
+                 "`python -m pipelines.repro accept`",
+        "environment": provenance.environment(),
         "built_from": provenance.code_version(),
         "files": hashes(report_dir, skip),
     }
@@ -236,8 +239,8 @@ class Finding:
 @dataclass
 class Comparison:
     findings: List[Finding]
-    same_packages: bool
-    baseline_packages: Dict[str, Optional[str]]
+    same_environment: bool
+    baseline_environment: Dict[str, Optional[str]]
     n_files: int
 
     @property
@@ -273,7 +276,7 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optio
     """Every figure and table whose files differ from the manifest, and what moved in its data."""
     manifest = read_manifest(baseline_dir)
     old, new = manifest["files"], hashes(new_dir, settings.skip)
-    same_packages = manifest.get("packages") == provenance.packages()
+    same_environment = manifest.get("environment") == provenance.environment()
     differing = sorted(p for p in set(old) | set(new) if old.get(p) != new.get(p))
     groups: Dict[str, List[str]] = {}
     for rel in differing:
@@ -300,20 +303,20 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optio
                 out = os.path.join(diff_dir, rel)
                 difference_image(os.path.join(baseline_dir, rel), os.path.join(new_dir, rel), out)
                 details.append(f"difference image: {os.path.relpath(out, ROOT) if out.startswith(ROOT) else out}")
-        findings.append(Finding(name, files, details, fails=data_moved or same_packages))
-    if not same_packages and any(f.fails for f in findings):
+        findings.append(Finding(name, files, details, fails=data_moved or same_environment))
+    if not same_environment and any(f.fails for f in findings):
         for f in findings:   # the report document repeats the tables: it moved if they did
             f.fails |= f.name == "README.md"
     order = {"figure": 0, "table": 1}
     findings.sort(key=lambda f: (order.get(f.name.split()[0], 2), f.name))
-    return Comparison(findings, same_packages, manifest.get("packages", {}), len(old))
+    return Comparison(findings, same_environment, manifest.get("environment", {}), len(old))
 
 
 def summary(c: Comparison, max_listed: int, width: int = 160) -> str:
-    now = provenance.packages()
-    pkgs = "the baseline's package versions" if c.same_packages else (
-        "other package versions than the baseline's ("
-        + ", ".join(f"{k} {v} -> {now.get(k)}" for k, v in c.baseline_packages.items() if now.get(k) != v)
+    now = provenance.environment()
+    pkgs = "the baseline's environment" if c.same_environment else (
+        "another environment than the baseline's ("
+        + ", ".join(f"{k} {v} -> {now.get(k)}" for k, v in c.baseline_environment.items() if now.get(k) != v)
         + "), so files are judged on their data")
     lines = [f"Compared the {c.n_files} files of the baseline's manifest under {pkgs}."]
     if not c.findings:
@@ -328,7 +331,7 @@ def summary(c: Comparison, max_listed: int, width: int = 160) -> str:
         lines += [f"FAIL: {len(failing)} of the report's figures, tables and documents moved: {', '.join(failing)}",
                   "If the change is deliberate, accept it: python -m pipelines.repro accept"]
     else:
-        lines.append("PASS: bytes differ under other package versions, every value within tolerance")
+        lines.append("PASS: bytes differ in another environment, every value within tolerance")
     return "\n".join(lines)
 
 

@@ -54,8 +54,10 @@ def test_the_manifest_lists_every_file_but_itself_and_the_skipped_ones(baseline)
     assert files["README.md"] == repro.sha256(str(baseline / "README.md"))
 
 
-def test_the_manifest_records_the_package_versions_that_built_the_baseline(baseline):
-    assert json.loads((baseline / "manifest.json").read_text())["packages"] == provenance.packages()
+def test_the_manifest_records_the_packages_and_cpu_that_built_the_baseline(baseline):
+    env = json.loads((baseline / "manifest.json").read_text())["environment"]
+    assert env == provenance.environment()
+    assert {"numpy", "matplotlib", "python", "cpu", "llvm_cpu"} <= set(env)
 
 
 def test_an_identical_rebuild_passes_with_no_findings(tmp_path, baseline):
@@ -99,7 +101,7 @@ def test_a_moved_figure_gets_a_difference_image(tmp_path, baseline):
 
 def test_under_other_package_versions_a_figure_whose_data_agree_passes(tmp_path, baseline):
     manifest = json.loads((baseline / "manifest.json").read_text())
-    manifest["packages"]["matplotlib"] = "0.0"
+    manifest["environment"]["matplotlib"] = "0.0"
     manifest["files"]["figures/fig7_energy.png"] = "0" * 64   # as if rendered differently
     (baseline / "manifest.json").write_text(json.dumps(manifest))
     tiny_report(tmp_path / "new")
@@ -109,7 +111,7 @@ def test_under_other_package_versions_a_figure_whose_data_agree_passes(tmp_path,
     assert "matplotlib 0.0 ->" in repro.summary(result, 8)
 
 
-def test_under_the_baselines_own_versions_different_bytes_fail_even_if_the_data_agree(tmp_path, baseline):
+def test_in_the_baselines_own_environment_different_bytes_fail_even_if_the_data_agree(tmp_path, baseline):
     manifest = json.loads((baseline / "manifest.json").read_text())
     manifest["files"]["figures/fig7_energy.png"] = "0" * 64
     (baseline / "manifest.json").write_text(json.dumps(manifest))
