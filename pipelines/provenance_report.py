@@ -49,6 +49,10 @@ def build(records: Dict[str, dict]) -> str:
     out += ["| package | " + " | ".join(f"set {i + 1} ({len(v)} outputs)" for i, v in enumerate(by_packages.values()))
             + " |", "|---|" + "---|" * len(sets)]
     out += [f"| {name} | " + " | ".join(str(s.get(name)) for s in sets) + " |" for name in names]
+    cpus = sorted({json.dumps(p.get("cpu", {}), sort_keys=True) for p in records.values()})
+    out += ["", "## CPU", "", "| machine | model | numba target (llvm_cpu) |", "|---|---|---|"]
+    out += ["| {machine} | {cpu} | {llvm_cpu} |".format(**{"machine": None, "cpu": None, "llvm_cpu": None,
+                                                          **json.loads(c)}) for c in cpus]
     if len(by_code) > 1 or len(sets) > 1:
         out += ["", "## Per output", "", "| output | git commit | packages |", "|---|---|---|"]
         keys = list(by_packages)
