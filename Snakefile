@@ -23,11 +23,13 @@ sys.path.insert(0, ROOT)
 # Rule scripts run in their own Python processes and import model/ and
 # pipelines/ as installed (pip install -e .): from this checkout, or the jobs
 # would run another copy's code. Asked of a fresh interpreter, as a job would.
-IMPORTED_FROM = subprocess.run(
+# (With --use-conda the jobs run in pipelines/envs/pipeline.yaml, which installs it.)
+USE_CONDA = "conda" in {str(m).lower() for m in workflow.deployment_settings.deployment_method}
+IMPORTED_FROM = "" if USE_CONDA else subprocess.run(
     [sys.executable, "-c", "import os, model; print(os.path.dirname(os.path.dirname(model.__file__)))"],
     capture_output=True, text=True, cwd=os.path.dirname(ROOT),
 ).stdout.strip()
-if not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os.path.realpath(ROOT):
+if not USE_CONDA and (not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os.path.realpath(ROOT)):
     sys.exit(f"Setup error: {sys.executable} imports the project from {IMPORTED_FROM or 'nowhere'}, not from "
              f"{ROOT}; run: pip install -c requirements.lock -e {ROOT}")
 

@@ -123,3 +123,14 @@ def test_every_parquet_output_carries_its_provenance(tmp_path, conf):
         assert p["code"]["model_digest"] == provenance.model_digest()
         assert p["packages"]["numpy"] == np.__version__ and p["packages"]["python"] == platform.python_version()
     assert (work / "results" / "logs" / "simulate_point" / "tiny" / "vehicle.mass_kg=250.log").exists()
+
+
+def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_model(tmp_path):
+    other = tmp_path / "other_checkout"
+    (other / "model").mkdir(parents=True)
+    (other / "model" / "__init__.py").write_text("")
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-s", os.path.join(ROOT, "Snakefile"),
+                          "-d", str(tmp_path / "work"), "-n"], capture_output=True, text=True,
+                         env={**os.environ, "PYTHONPATH": str(other)})
+    assert run.returncode != 0
+    assert f"imports the project from {other}, not from {ROOT}" in run.stdout + run.stderr
