@@ -34,7 +34,7 @@ if not USE_CONDA and (not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os
              f"{ROOT}; run: pip install -c requirements.lock -e {ROOT}")
 
 from model.io import remove_stale_temporaries  # noqa: E402
-from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError  # noqa: E402
+from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError, figure_data_path  # noqa: E402
 from pipelines.provenance import model_digest  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).

@@ -87,10 +87,7 @@ def _strict(value: Any) -> Any:
 
 
 def write_json(data: Dict[str, Any], path: str) -> None:
-    with atomic_path(path) as tmp:
-        with open(tmp, "w") as fh:
-            json.dump({k: _strict(v) for k, v in data.items()}, fh, indent=2, allow_nan=False)
-            fh.write("\n")
+    write_text(json.dumps({k: _strict(v) for k, v in data.items()}, indent=2, allow_nan=False) + "\n", path)
 
 
 # Ten significant digits: far below any tolerance of the reproducibility check,

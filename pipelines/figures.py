@@ -22,6 +22,7 @@ import pandas as pd  # noqa: E402
 
 from model.cycle import DriveCycle  # noqa: E402
 from model.io import atomic_path, write_csv  # noqa: E402
+from pipelines.plan import figure_data_path  # noqa: E402
 from pipelines.studies import format_value  # noqa: E402
 
 STYLE = {
@@ -65,12 +66,6 @@ class Render:
         return cls(str(r["svg_hashsalt"]), int(r["source_date_epoch"]), int(r["figure_data_max_points"]))
 
 
-def data_path(figure_path: str) -> str:
-    """figures/<name>.png -> figures/data/<name>.csv"""
-    folder, name = os.path.split(figure_path)
-    return os.path.join(folder, "data", os.path.splitext(name)[0] + ".csv")
-
-
 def _decimated(n: int, max_points: int) -> np.ndarray:
     """Every k-th sample and the last one: at most about max_points of n."""
     step = max(1, math.ceil(n / max_points))
@@ -105,7 +100,7 @@ def save(fig, path: str, render: Render) -> None:
     os.environ["SOURCE_DATE_EPOCH"] = str(render.source_date_epoch)
     with matplotlib.rc_context({"svg.hashsalt": render.svg_hashsalt}), atomic_path(path) as tmp:
         fig.savefig(tmp, format=fmt, metadata=NO_STAMPS.get(fmt))
-    write_csv(data, data_path(path))
+    write_csv(data, figure_data_path(path))
     plt.close(fig)
 
 

@@ -12,7 +12,7 @@ from typing import Any, Dict, List
 
 from .studies import Study, StudyError, load, read_yaml
 
-__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem"]
+__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem", "figure_data_path"]
 
 # The paper's seven scopes (Fig. 1 to 7) and the two extra views of the pack.
 SCOPE_FIGURES = (
@@ -20,6 +20,12 @@ SCOPE_FIGURES = (
     "fig6_torque", "fig7_energy", "current", "modules",
 )
 PAPER_TABLES = ("table2", "table3", "table4", "table5", "table6", "paper_comparison")
+
+
+def figure_data_path(figure_path: str) -> str:
+    """Where a figure's plotted data go: figures/<name>.png -> figures/data/<name>.csv"""
+    folder, name = os.path.split(figure_path)
+    return os.path.join(folder, "data", os.path.splitext(name)[0] + ".csv")
 
 
 def by_stem(paths: List[str], prefix: str = "") -> Dict[str, str]:

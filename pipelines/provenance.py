@@ -16,7 +16,8 @@ import subprocess
 from importlib import metadata
 from typing import Any, Dict, List, Optional
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from pipelines import ROOT
+
 CORE_PACKAGES = ("numpy", "scipy", "pandas", "pyarrow", "numba", "hydra-core", "omegaconf", "matplotlib",
                  "snakemake")
 # The pipeline's outputs: rebuilding them does not make the code "dirty".

@@ -10,7 +10,7 @@ rule scope_figures:
         report_conf=os.path.join(CONF, "report.yaml"),
     output:
         figures=[f"report/figures/{name}.png" for name in SCOPE_FIGURES],
-        data=[f"report/figures/data/{name}.csv" for name in SCOPE_FIGURES],
+        data=[figure_data_path(f"report/figures/{name}.png") for name in SCOPE_FIGURES],
     log:
         "results/logs/scope_figures.log",
     conda:
@@ -28,7 +28,7 @@ rule study_report:
         code=os.path.join(ROOT, "pipelines", "tables.py"),
     output:
         figure="report/figures/study_{study}.png",
-        data="report/figures/data/study_{study}.csv",
+        data=figure_data_path("report/figures/study_{study}.png"),
         csv="report/tables/study_{study}.csv",
         md="report/tables/study_{study}.md",
     params:

@@ -36,10 +36,10 @@ from typing import Dict, List, Optional, Tuple
 import pandas as pd
 
 from model.io import write_text
-from pipelines import provenance
+from pipelines import ROOT, provenance
+from pipelines.plan import figure_data_path
 from pipelines.studies import read_yaml
 
-ROOT = provenance.ROOT
 MANIFEST = "manifest.json"
 
 
@@ -103,6 +103,11 @@ def hashes(report_dir: str, skip: Tuple[str, ...]) -> Dict[str, str]:
                 continue
             out[rel] = sha256(os.path.join(folder, name))
     return dict(sorted(out.items()))
+
+
+def differing(listed: Dict[str, str], found: Dict[str, str]) -> List[str]:
+    """Files whose hash differs between two path -> sha256 maps, or that only one has."""
+    return sorted(p for p in set(listed) | set(found) if listed.get(p) != found.get(p))
 
 
 def read_manifest(report_dir: str) -> Dict:
@@ -179,8 +184,7 @@ def compare_figure_data(old_csv: str, new_csv: str, tol: Tuple[float, float]) ->
     for (panel, title, series), g in both.groupby(key[:3], sort=False):
         where = f"panel {panel} '{title}', series '{series}'"
         if (g["_merge"] != "both").any():
-            out.append(f"{where}: {len(old[(old.panel == panel) & (old.series == series)])} -> "
-                       f"{len(new[(new.panel == panel) & (new.series == series)])} points")
+            out.append(f"{where}: {(g['_merge'] != 'right_only').sum()} -> {(g['_merge'] != 'left_only').sum()} points")
             continue
         for axis in ("y", "x"):
             a, b = g[f"{axis}_old"].to_numpy(float), g[f"{axis}_new"].to_numpy(float)
@@ -253,7 +257,7 @@ def artifact(rel: str) -> Tuple[str, Optional[str]]:
     parts = rel.split("/")
     stem = os.path.splitext(parts[-1])[0]
     if parts[0] == "figures":
-        return f"figure {stem}", f"figures/data/{stem}.csv"
+        return f"figure {stem}", figure_data_path(f"figures/{stem}.png")
     if parts[0] == "tables":
         return f"table {stem}", f"tables/{stem}.csv"
     return rel, None
@@ -277,9 +281,8 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optio
     manifest = read_manifest(baseline_dir)
     old, new = manifest["files"], hashes(new_dir, settings.skip)
     same_environment = manifest.get("environment") == provenance.environment()
-    differing = sorted(p for p in set(old) | set(new) if old.get(p) != new.get(p))
     groups: Dict[str, List[str]] = {}
-    for rel in differing:
+    for rel in differing(old, new):
         groups.setdefault(artifact(rel)[0], []).append(rel)
     findings = []
     for name, files in groups.items():
@@ -348,6 +351,11 @@ def build(settings: Settings, cores: int, quiet: bool = False) -> str:
     return os.path.join(settings.build, "report")
 
 
+def last_build(settings: Settings) -> str:
+    """The report folder of the last rebuild in the scratch folder (--no-rebuild)."""
+    return os.path.join(settings.build, "report")
+
+
 def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False) -> Comparison:
     stale = baseline_drift(settings)
     if stale:
@@ -356,7 +364,7 @@ def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool 
             f"{' ...' if len(stale) > 5 else ''}): it was rebuilt after the baseline was accepted. Restore it "
             f"with `git checkout {os.path.relpath(settings.baseline, ROOT)}`, or accept it: "
             "python -m pipelines.repro accept")
-    new_dir = build(settings, cores, quiet) if rebuild else os.path.join(settings.build, "report")
+    new_dir = build(settings, cores, quiet) if rebuild else last_build(settings)
     if os.path.exists(settings.diff):
         shutil.rmtree(settings.diff)
     result = compare(settings.baseline, new_dir, settings, settings.diff)
@@ -366,14 +374,12 @@ def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool 
 
 def baseline_drift(settings: Settings) -> List[str]:
     """Files of the baseline folder whose bytes no longer match its manifest."""
-    listed = read_manifest(settings.baseline)["files"]
-    now = hashes(settings.baseline, settings.skip)
-    return sorted(p for p in set(listed) | set(now) if listed.get(p) != now.get(p))
+    return differing(read_manifest(settings.baseline)["files"], hashes(settings.baseline, settings.skip))
 
 
 def accept(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False) -> Dict:
     """The rebuild becomes the baseline: report/ replaced by it, and a new manifest."""
-    new_dir = build(settings, cores, quiet) if rebuild else os.path.join(settings.build, "report")
+    new_dir = build(settings, cores, quiet) if rebuild else last_build(settings)
     staged = settings.baseline.rstrip("/") + ".accepting"
     shutil.rmtree(staged, ignore_errors=True)
     shutil.copytree(new_dir, staged)

@@ -30,6 +30,8 @@ from typing import Any, Dict, List, Optional, Tuple
 import yaml
 from omegaconf import OmegaConf
 
+from pipelines import ROOT
+
 STUDY_KEYS = ("description", "scenario", "mode", "axes")
 MODES = ("product", "zip")
 BASE_POINT = "base"  # the id of the one point of a study without axes
@@ -285,7 +287,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     import argparse
 
     ap = argparse.ArgumentParser(description=main.__doc__)
-    ap.add_argument("--conf", default=os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf"))
+    ap.add_argument("--conf", default=os.path.join(ROOT, "conf"))
     args = ap.parse_args(argv)
     try:
         studies, _ = load(args.conf)

@@ -11,7 +11,7 @@ from typing import Any, Dict, List, Optional
 import pandas as pd
 from omegaconf import OmegaConf
 
-from model.io import atomic_path, write_csv
+from model.io import write_csv, write_text
 
 # --------------------------------------------------------------------------
 # formatting
@@ -41,9 +41,7 @@ def markdown(df: pd.DataFrame, title: Optional[str] = None) -> str:
 
 def write_table(df: pd.DataFrame, csv_path: str, md_path: str, title: Optional[str] = None) -> None:
     write_csv(df, csv_path)
-    with atomic_path(md_path) as tmp:
-        with open(tmp, "w") as fh:
-            fh.write(markdown(df, title))
+    write_text(markdown(df, title), md_path)
 
 
 # --------------------------------------------------------------------------
