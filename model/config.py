@@ -82,6 +82,8 @@ class DriverConfig:
     derivative_filter_s: float = _f(0.1, "time constant of the derivative filter", gt=0)
     regen_fraction: float = _f(1.0, "share of a braking demand offered to the motor", ge=0, le=1)
     brake_force_max_n: float = _f(4000.0, "friction brake capacity at the wheels", ge=0)
+    feedforward_gain: float = _f(1.0, "share of the reference's own force (m dv_ref/dt + road load) fed forward",
+                                 ge=0, le=1)
 
 
 @dataclass

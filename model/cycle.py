@@ -49,7 +49,10 @@ class DriveCycle:
         """Reference speed at times t_s; repeats the cycle, or holds its last value."""
         t = np.asarray(t_s, dtype=float) - self.time_s[0]
         if self.repeat:
-            t = np.mod(t, self.duration_s)
+            # the instant a pass ends belongs to that pass (its last sample),
+            # not to the next one: a run of whole passes ends where the cycle does
+            wrapped = np.mod(t, self.duration_s)
+            t = np.where((wrapped == 0.0) & (t > 0.0), self.duration_s, wrapped)
         return np.interp(t + self.time_s[0], self.time_s, self.speed_mps)
 
 

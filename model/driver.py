@@ -4,7 +4,17 @@ Positive demand goes to the motor; negative demand is braking, offered first
 to the motor (regeneration) and the rest to the friction brakes. The
 integrator stops integrating while the output is saturated and the error would
 push it further (conditional integration), so it does not wind up at the
-torque limit or at standstill.
+torque limit.
+
+Two things a human driver (and Simscape's Longitudinal Driver) does that a
+bare PID does not:
+
+* feed-forward: the force the reference itself asks, m dv_ref/dt plus the
+  road load, so the PID only corrects what the driver's model misses and a
+  ramp is tracked from its first step instead of after the loop catches up;
+* standstill hold: stopped, with a zero reference, the driver holds the
+  brakes and the integrator is cleared, so no force demand is carried
+  through an idle and the pull-away starts from the feed-forward alone.
 """
 
 from __future__ import annotations
@@ -23,6 +33,7 @@ class DriverParams(NamedTuple):
     filter_time: float   # s, derivative filter
     regen_fraction: float
     brake_force_max: float  # N
+    feedforward_gain: float
 
 
 def params(c: DriverConfig) -> DriverParams:
@@ -33,16 +44,29 @@ def params(c: DriverConfig) -> DriverParams:
         filter_time=c.derivative_filter_s,
         regen_fraction=c.regen_fraction,
         brake_force_max=c.brake_force_max_n,
+        feedforward_gain=c.feedforward_gain,
     )
 
 
 @kernel
-def pid_step(error, error_prev, integral, deriv, force_min, force_max, dt, p):
+def feedforward(speed_ref_now, speed_ref_next, road_load_n, mass_kg, dt, p):
+    """The wheel force that takes the vehicle along the reference over the coming step (N)."""
+    return p.feedforward_gain * (mass_kg * (speed_ref_next - speed_ref_now) / dt + road_load_n)
+
+
+@kernel
+def holding(speed_mps, speed_ref_next):
+    """Stopped and asked to stay stopped: the brakes hold the vehicle."""
+    return speed_mps <= 0.0 and speed_ref_next <= 0.0
+
+
+@kernel
+def pid_step(error, error_prev, integral, deriv, feedforward_n, force_min, force_max, dt, p):
     """One controller step; returns (force demand N, new integral, new filtered derivative)."""
     a = math.exp(-dt / p.filter_time)
     deriv = a * deriv + (1.0 - a) * (error - error_prev) / dt
     trial = integral + error * dt
-    u = p.kp * error + p.ki * trial + p.kd * deriv
+    u = feedforward_n + p.kp * error + p.ki * trial + p.kd * deriv
     if u > force_max:
         if error <= 0.0:
             integral = trial

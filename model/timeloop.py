@@ -5,13 +5,20 @@ numba because a 1000 s run at 0.1 s with 320 individually simulated cells is
 3.2 million cell-steps; an interpreted loop would spend ~100x longer in
 bookkeeping than in physics.
 
-Order within a step (all forces from the state at the start of the step):
-  1. PID on the speed error -> wheel-force demand (traction or braking);
+Order within a step (all forces from the state at the start of the step,
+held over it):
+  1. the driver: feed-forward of the reference plus PID on the speed error
+     -> wheel-force demand (traction or braking), or the brakes held at a stop;
   2. motor torque command within the envelope of Eq. (7), then the torque lag;
-  3. the drive's DC power, the pack current from the closed-form quadratic,
-     clipped to what the cells allow; the torque is derated if it is clipped;
-  4. friction brake for the braking the motor did not take;
-  5. Eq. (1) advances the speed; every cell advances under its own current.
+  3. friction brake for the braking the motor did not take; Eq. (1) gives the
+     speed at the end of the step and the distance travelled in it; the
+     drive's DC power for that shaft work, and the pack current from the
+     closed-form quadratic; if the cells cannot carry it, the torque is
+     derated to what they can;
+  4. every cell advances under its own current; every energy flow is booked
+     as force x distance travelled (or torque x shaft angle), so that
+     kinetic energy + work + losses = battery energy holds in every step,
+     whatever its length (vehicle.advance).
 """
 
 from __future__ import annotations
@@ -110,6 +117,50 @@ def _grade_at(dist, grade_dist, grade_rad):
 
 
 @kernel
+def _motion(torque, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp):
+    """What a motor torque held over the step does: (F_tract, F_brake, new speed, distance, DC power).
+
+    The friction brakes take the braking the motor did not. The drive's DC
+    power is taken at the shaft's mean speed over the step (its angle / dt),
+    so the energy the pack pays is the shaft work the step really does.
+    """
+    f_tract = vehicle.tractive_force(torque, mp.gear_ratio, vp)
+    f_brake = 0.0
+    if demand < 0.0:
+        f_brake = min(max(f_tract - demand, 0.0), dp.brake_force_max)
+    v_new, ds = vehicle.advance(v, f_tract - f_aero - f_grade, f_roll + f_brake, dt, vp)
+    omega_mean = vehicle.motor_speed(ds / dt, mp.gear_ratio, vp)
+    return f_tract, f_brake, v_new, ds, motor.electrical_power(torque, omega_mean, mp)
+
+
+@kernel
+def _power_max(e_pack, r_pack):
+    """The most the pack can deliver, E^2/4r (W)."""
+    return e_pack * e_pack / (4.0 * r_pack)
+
+
+@kernel
+def _allowed_torque(t_want, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp, e_pack, r_pack, i_min, i_max):
+    """The torque nearest t_want, between 0 and t_want, whose current the cells allow.
+
+    The DC power depends on the torque through the shaft speed too, so the
+    bound is found by bisection, not by inverting the loss model; 50 halvings
+    resolve the torque to rounding. It runs only in the steps the pack limits.
+    """
+    lo = 0.0
+    hi = t_want
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        p = _motion(mid, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp)[4]
+        i = battery.current_for_power(p, e_pack, r_pack)
+        if i_min <= i <= i_max and p <= _power_max(e_pack, r_pack):
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+@kernel
 def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
           vp, mp, dp, pp, state, w, sig, mod, cells, groups, acc):
     """Run up to n_steps; return (steps done, rows written, cut-off reason)."""
@@ -142,6 +193,9 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
     while n < n_steps:
         omega = vehicle.motor_speed(v, gear, vp)
         grade = _grade_at(dist, grade_dist, grade_rad)
+        f_aero = vehicle.aero_force(v, vp)
+        f_grade = vehicle.grade_force(grade, vp)
+        f_roll = vehicle.rolling_force(grade, vp)
 
         # 1. driver
         err = v_ref[n] - v
@@ -149,7 +203,13 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
         t_gen = motor.torque_limit_generating(omega, mp)
         f_max = vehicle.tractive_force(t_mot, gear, vp)
         f_min = -(dp.brake_force_max - vehicle.tractive_force(-t_gen, gear, vp))
-        demand, integral, deriv = driver.pid_step(err, err_prev, integral, deriv, f_min, f_max, dt, dp)
+        if driver.holding(v, v_ref[n + 1]):
+            demand = f_min
+            integral = 0.0
+            deriv = 0.0
+        else:
+            ff = driver.feedforward(v_ref[n], v_ref[n + 1], f_aero + f_grade + f_roll, vp.mass, dt, dp)
+            demand, integral, deriv = driver.pid_step(err, err_prev, integral, deriv, ff, f_min, f_max, dt, dp)
         err_prev = err
 
         # 2. motor torque command and lag
@@ -162,13 +222,13 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
         t_step = t_cmd + (torque - t_cmd) * lag
         t_step = min(max(t_step, -t_gen), t_mot)
 
-        # 3. pack current
-        p_elec = motor.electrical_power(t_step, omega, mp)
+        # 3. brakes, motion over the step, and the pack current that pays for it
+        f_tract, f_brake, v_new, ds, p_elec = _motion(t_step, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp)
         regen_ok = soc_pack < pp.soc_regen_max
         i_min, i_max, why = battery.current_limits(state, pp, dt, w, e_pack, r_pack, regen_ok)
         i_step = battery.current_for_power(p_elec, e_pack, r_pack)
         step_limit = LIMIT_NONE
-        if i_step > i_max:
+        if i_step > i_max or p_elec > _power_max(e_pack, r_pack):
             if cutoff_stop and why != LIMIT_POWER:
                 reason = why
                 break
@@ -176,10 +236,10 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
         elif i_step < i_min:
             step_limit = LIMIT_REGEN
         if step_limit != LIMIT_NONE:
-            i_clip = min(max(i_step, i_min), i_max)
-            p_avail = (e_pack - r_pack * i_clip) * i_clip
-            t_step = motor.torque_for_power(p_avail, omega, 1.0 if t_step >= 0.0 else -1.0, mp)
-            p_elec = motor.electrical_power(t_step, omega, mp)
+            t_step = _allowed_torque(t_step, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp,
+                                     e_pack, r_pack, i_min, i_max)
+            f_tract, f_brake, v_new, ds, p_elec = _motion(t_step, demand, v, f_aero, f_grade, f_roll,
+                                                          dt, vp, mp, dp)
             i_step = min(max(battery.current_for_power(p_elec, e_pack, r_pack), i_min), i_max)
             if step_limit == LIMIT_REGEN:
                 acc[A_REGENLIM] += dt
@@ -189,27 +249,8 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
         current = i_step
         limit = step_limit
 
-        # 4. brakes
-        f_tract = vehicle.tractive_force(torque, gear, vp)
-        f_brake = 0.0
-        if demand < 0.0:
-            f_brake = min(max(f_tract - demand, 0.0), dp.brake_force_max)
-
-        # 5. vehicle, Eq. (1); rolling resistance and brakes hold, never push back
-        f_aero = vehicle.aero_force(v, vp)
-        f_grade = vehicle.grade_force(grade, vp)
-        f_roll = vehicle.rolling_force(grade, vp)
-        drive = f_tract - f_aero - f_grade
-        resist = f_roll + f_brake
-        if v > 0.0:
-            v_new = v + dt * (drive - resist) / vp.mass
-            if v_new < 0.0:
-                v_new = 0.0
-        elif drive > resist:
-            v_new = dt * (drive - resist) / vp.mass
-        else:
-            v_new = 0.0
-
+        # 4. the pack delivers it; every flow is booked over the distance the
+        # step travelled, so kinetic energy and work close step by step
         v_pack, e_pack, r_pack, soc_pack = battery.advance(state, pp, dt, w, current,
                                                            acc[A_BATTERY:A_BATTERY + 4])
         power = v_pack * current
@@ -220,18 +261,18 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
             acc[A_REGEN] -= power * dt
         acc[A_Q] += current * dt
         acc[A_WIRE] += pp.r_wire * current * current * dt
-        shaft = torque * omega
-        acc[A_SHAFT] += shaft * dt
-        acc[A_MOTOR] += (power - shaft) * dt
-        acc[A_GEAR] += (shaft - f_tract * v) * dt
-        acc[A_WHEEL] += f_tract * v * dt
-        acc[A_AERO] += f_aero * v * dt
-        acc[A_GRADE] += f_grade * v * dt
-        if v > 0.0:  # at standstill they hold the vehicle and do no work
-            acc[A_ROLL] += f_roll * v * dt
-            acc[A_BRAKE] += f_brake * v * dt
+        shaft = torque * vehicle.motor_speed(ds, gear, vp)  # torque x shaft angle
+        wheel = f_tract * ds
+        acc[A_SHAFT] += shaft
+        acc[A_MOTOR] += power * dt - shaft
+        acc[A_GEAR] += shaft - wheel
+        acc[A_WHEEL] += wheel
+        acc[A_AERO] += f_aero * ds
+        acc[A_GRADE] += f_grade * ds
+        acc[A_ROLL] += f_roll * ds
+        acc[A_BRAKE] += f_brake * ds
 
-        dist += 0.5 * (v + v_new) * dt
+        dist += ds
         v = v_new
         n += 1
         if n % every == 0:
