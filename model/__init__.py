@@ -14,9 +14,10 @@ from typing import Any, Dict, Optional
 
 import pandas as pd
 
+from .checks import RunCheckError
 from .config import Config, ConfigError, compose, to_config
 
-__all__ = ["Config", "ConfigError", "Result", "compose", "simulate", "to_config"]
+__all__ = ["Config", "ConfigError", "Result", "RunCheckError", "compose", "simulate", "to_config"]
 log = logging.getLogger("model")
 
 
@@ -34,15 +35,18 @@ def simulate(cfg: Any) -> Result:
     A plain dict or a :class:`Config` is accepted too; it is merged onto the
     schema's defaults, which (unlike conf/) carry no drive cycle, so give the
     whole config. It is validated first: a bad value raises ConfigError before
-    any work.
+    any work. The finished run is checked (model/checks.py): one that breaks
+    the energy balance or a physical bound of ``sim.checks`` raises
+    RunCheckError, naming the likely cause.
     """
-    from . import analytics
+    from . import analytics, checks
     from .timeloop import run
 
     raw = run(cfg)
     df = analytics.timeseries(raw)
     cells = analytics.cell_states(raw) if raw.config.sim.record_cells else None
     summary = analytics.summary(raw, df)
+    checks.check(raw.config, raw.signals, summary)
     if raw.cutoff:
         log.warning("pack cut-off (%s) at t = %.1f s: the run stopped there", raw.cutoff, summary["duration_s"])
     if summary["derated_s"] > 0:

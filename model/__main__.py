@@ -16,7 +16,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from . import ConfigError, simulate
+from . import ConfigError, RunCheckError, simulate
 from .config import register
 from .io import write_json, write_parquet
 
@@ -32,6 +32,9 @@ def main(cfg: DictConfig) -> None:
     except ConfigError as exc:
         log.error("invalid configuration: %s", exc)
         sys.exit(2)
+    except RunCheckError as exc:
+        log.error("%s", exc)
+        sys.exit(3)
     meta = {"model.config": OmegaConf.to_yaml(cfg, resolve=True)}
     write_parquet(result.timeseries, os.path.join(out, "timeseries.parquet"), meta)
     if result.cells is not None:

@@ -17,6 +17,10 @@ from .config import Config
 from .timeloop import RawRun
 
 J_PER_KWH = 3.6e6
+# The smallest energy a balance residual is judged against: a run that moves
+# nothing still leaves the cells' state function with rounding (1e-8 J on a
+# 21 MJ pack), and 1 J is far above that and far below any drive.
+ENERGY_FLOOR_J = 1.0
 KMH = 3.6
 RPM = 60.0 / (2.0 * math.pi)
 
@@ -134,12 +138,16 @@ def energy_balance(run: RawRun) -> Dict[str, float]:
         "cell_rc_stored_j": acc["cell_rc_stored_j"],
     }
     total = sum(terms.values())
+    residual = released - total
+    moved = abs(released) + sum(abs(v) for v in terms.values())
     return {
         "chemical_released_j": released,
         **terms,
         "accounted_j": total,
-        "residual_j": released - total,
-        "residual_rel": (released - total) / released if released else 0.0,
+        "residual_j": residual,
+        # relative to the energy moved (every flow's magnitude, released and where it went, halved),
+        # never to the net released, which a run that regenerates what it draws brings to zero
+        "residual_rel": residual / max(0.5 * moved, ENERGY_FLOOR_J),
     }
 
 

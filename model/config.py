@@ -145,11 +145,24 @@ class CycleConfig:
 
 
 @dataclass
+class ChecksConfig:
+    """Bounds every run is checked against after it ends (model/checks.py); past one, the run fails."""
+    balance_residual_max: float = _f(0.005, "largest energy-balance residual, relative to the energy moved",
+                                     gt=0, lt=1)
+    acceleration_max_m_s2: float = _f(19.62, "largest longitudinal acceleration a wheeled vehicle can have (2 g)",
+                                      gt=0)
+    overspeed_max: float = _f(0.05, "largest speed above the motor's speed limit through the gear, relative",
+                              ge=0)
+    c_rate_max: float = _f(10.0, "largest pack current in C (per series group's capacity)", gt=0)
+
+
+@dataclass
 class SimConfig:
     duration_s: float = _f(1000.0, "simulated time (the paper: 1000 s)", gt=0)
-    dt_s: float = _f(0.1, "fixed time step", gt=0, le=1)
+    dt_s: float = _f(0.1, "fixed time step; at most what the driver loop resolves (validate)", gt=0, le=1)
     output_dt_s: float = _f(0.1, "recording interval, a multiple of dt_s", gt=0)
     record_cells: bool = _f(False, "also record every cell's states")
+    checks: ChecksConfig = field(default_factory=ChecksConfig)
 
 
 @dataclass
@@ -267,6 +280,35 @@ def _check_cycle(cycle: CycleConfig) -> None:
             _check_bounds(g, "cycle.grade_profile.grade_deg", {"gt": -45, "lt": 45})
 
 
+# The step must resolve the driver loop: dt times its fastest closed-loop pole
+# at most this. Forward stepping of the loop is unstable past 2 and visibly
+# wrong well before; 0.5 leaves the paper's step (0.1 s) a margin of 2.5 on
+# the 270 kg vehicle and admits its 240 kg point.
+DT_POLE_PRODUCT_MAX = 0.5
+
+
+def driver_pole_rad_s(cfg: Config) -> float:
+    """Fastest pole of the driver loop on the vehicle: roots of (m + kd) s^2 + kp s + ki (rad/s)."""
+    m = cfg.vehicle.mass_kg + cfg.driver.kd_n_s2_per_m
+    kp, ki = cfg.driver.kp_n_per_mps, cfg.driver.ki_n_per_m
+    disc = kp * kp - 4.0 * m * ki
+    if disc >= 0:
+        return (kp + math.sqrt(disc)) / (2.0 * m)
+    return math.sqrt(ki / m)  # complex pair: |s| = w_n
+
+
+def _check_step(cfg: Config) -> None:
+    pole = driver_pole_rad_s(cfg)
+    if pole * cfg.sim.dt_s > DT_POLE_PRODUCT_MAX:
+        dt_max = DT_POLE_PRODUCT_MAX / pole
+        raise ConfigError(
+            f"sim.dt_s={cfg.sim.dt_s}: expected at most {dt_max:.3g} s; the driver loop's fastest pole is "
+            f"{pole:.3g} rad/s (driver.kp_n_per_mps={cfg.driver.kp_n_per_mps}, driver.ki_n_per_m="
+            f"{cfg.driver.ki_n_per_m} on vehicle.mass_kg={cfg.vehicle.mass_kg}) and the step must resolve it "
+            f"(dt x pole <= {DT_POLE_PRODUCT_MAX}); use a smaller sim.dt_s, or gains scaled to the mass"
+        )
+
+
 def validate(cfg: Config) -> Config:
     """Check ranges and cross-field rules; return cfg unchanged or raise ConfigError."""
     _walk(cfg, "")
@@ -287,7 +329,39 @@ def validate(cfg: Config) -> Config:
         raise ConfigError(
             f"sim.output_dt_s={cfg.sim.output_dt_s}: expected a whole multiple of sim.dt_s={cfg.sim.dt_s}"
         )
+    _check_step(cfg)
     return cfg
+
+
+def _unknown_keys(node: Any, schema: type, prefix: str = "") -> List[tuple]:
+    """(key, keys the schema has there) for each key of a composed config unknown to the schema.
+
+    Hydra's `+key=value` adds keys that the schema lacks; OmegaConf then drops
+    them without a word when it builds the dataclasses, so a typo would run.
+    """
+    fields = {f.name: f for f in dataclasses.fields(schema)}
+    out = []
+    for key in node.keys():
+        if key not in fields:
+            out.append((f"{prefix}{key}", sorted(fields)))
+            continue
+        sub = getattr(schema(), key)
+        if dataclasses.is_dataclass(sub) and OmegaConf.is_dict(node[key]):
+            out.extend(_unknown_keys(node[key], type(sub), f"{prefix}{key}."))
+    return out
+
+
+def _refuse_unknown_keys(cfg: DictConfig) -> None:
+    import difflib
+
+    unknown = _unknown_keys(cfg, Config)
+    if unknown:
+        key, known = unknown[0]
+        section, _, name = key.rpartition(".")
+        close = difflib.get_close_matches(name, known, n=1)
+        hint = f" (did you mean {section + '.' if section else ''}{close[0]}?)" if close else ""
+        raise ConfigError(f"{key}: not a config key{hint}; expected one of "
+                          f"{[f'{section}.{k}' if section else k for k in known]}")
 
 
 def to_config(cfg: Any) -> Config:
@@ -298,6 +372,7 @@ def to_config(cfg: Any) -> Config:
         cfg = OmegaConf.create(cfg)
     if not isinstance(cfg, DictConfig):
         raise ConfigError(f"config: expected a Hydra DictConfig, dict or Config, got {type(cfg).__name__}")
+    _refuse_unknown_keys(cfg)
     try:
         # A config that Hydra composed on the schema is typed already; merging
         # it onto the schema again would only cost time.

@@ -1,0 +1,78 @@
+"""The run checks itself: energy balance and physical bounds, after every run.
+
+A fixed-step model can return numbers for inputs it cannot resolve; a tool
+that designs are chosen with must not print them with exit code 0. Each
+check compares one figure of the finished run with a bound of
+``sim.checks`` and, past it, raises :class:`RunCheckError` naming the
+figure, the bound's key, the likely cause and what to change.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Dict, List
+
+import numpy as np
+
+from .config import Config
+
+
+class RunCheckError(RuntimeError):
+    """A finished run whose figures fall outside what the model can stand behind."""
+
+
+def speed_limit_mps(c: Config) -> float:
+    """The vehicle speed at which the motor reaches its speed limit, through the gear."""
+    return c.motor.speed_max_rpm * 2.0 * math.pi / 60.0 * c.vehicle.tire_radius_m / c.motor.gear_ratio
+
+
+def problems(c: Config, signals: Dict[str, np.ndarray], summary: Dict[str, float]) -> List[str]:
+    """Every bound the run broke, each as a sentence; empty if it holds them all."""
+    k = c.sim.checks
+    out = []
+    residual = summary["balance_residual_rel"]
+    if not abs(residual) <= k.balance_residual_max:
+        out.append(
+            f"the energy balance misses {100 * residual:+.3g} % of the energy moved, beyond "
+            f"sim.checks.balance_residual_max={k.balance_residual_max}; the step sim.dt_s={c.sim.dt_s} does not "
+            f"resolve this run: try sim.dt_s={c.sim.dt_s / 4:g}"
+        )
+    v = signals["speed_mps"]
+    # over each output interval: a lower bound of the peak, enough to catch the unphysical
+    a_max = float(np.max(np.abs(np.diff(v)) / np.diff(signals["time_s"]))) if v.size > 1 else 0.0
+    if not a_max <= k.acceleration_max_m_s2:
+        f_wheel = c.motor.torque_max_nm * c.motor.gear_ratio * c.vehicle.transmission_efficiency / c.vehicle.tire_radius_m
+        out.append(
+            f"the vehicle accelerated at {a_max:.3g} m/s^2, beyond sim.checks.acceleration_max_m_s2="
+            f"{k.acceleration_max_m_s2}: the motor's wheel force {f_wheel:.4g} N (motor.torque_max_nm="
+            f"{c.motor.torque_max_nm} x motor.gear_ratio={c.motor.gear_ratio} / vehicle.tire_radius_m="
+            f"{c.vehicle.tire_radius_m}) on vehicle.mass_kg={c.vehicle.mass_kg} is not a physical vehicle; "
+            f"check those values (the defaults 79.22 Nm, 8, 0.3 m, 270 kg run)"
+        )
+    v_cap = speed_limit_mps(c)
+    v_max = float(np.max(v)) if v.size else 0.0
+    if not v_max <= v_cap * (1.0 + k.overspeed_max):
+        out.append(
+            f"the vehicle reached {3.6 * v_max:.4g} km/h, beyond the {3.6 * v_cap:.4g} km/h at which the motor "
+            f"reaches motor.speed_max_rpm={c.motor.speed_max_rpm} through motor.gear_ratio={c.motor.gear_ratio} "
+            f"(sim.checks.overspeed_max={k.overspeed_max}); likely causes: a gear ratio out of range, or a "
+            f"downhill grade that driver.brake_force_max_n={c.driver.brake_force_max_n} cannot hold"
+        )
+    q_ah = c.battery.cells_in_parallel * c.battery.cell.capacity_ah
+    i = signals["pack_current_a"]
+    c_rate = float(np.max(np.abs(i))) / q_ah if i.size else 0.0
+    if not c_rate <= k.c_rate_max:
+        out.append(
+            f"the pack carried {c_rate:.3g} C ({float(np.max(np.abs(i))):.4g} A on {q_ah:g} Ah per series group), "
+            f"beyond sim.checks.c_rate_max={k.c_rate_max}, where the cell tables (battery.cell) no longer hold; "
+            f"more cells in parallel (battery.cells_in_parallel={c.battery.cells_in_parallel}) or a smaller "
+            f"motor.power_max_w={c.motor.power_max_w} bring it down"
+        )
+    return out
+
+
+def check(c: Config, signals: Dict[str, np.ndarray], summary: Dict[str, float]) -> None:
+    """Raise RunCheckError listing every bound the run broke."""
+    found = problems(c, signals, summary)
+    if found:
+        raise RunCheckError("the run fails its checks: " + "; ".join(found))

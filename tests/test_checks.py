@@ -1,0 +1,78 @@
+"""No silent wrong result: inputs the step cannot resolve are refused, and every run checks itself."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+from conftest import ROOT, cfg
+
+import model
+from model import ConfigError, RunCheckError
+
+
+@pytest.mark.parametrize("dt", ["0.5", "1.0"])
+def test_a_step_too_coarse_for_the_driver_loop_is_refused_before_it_runs(dt):
+    with pytest.raises(ConfigError, match=r"sim.dt_s=%s: expected at most 0.25 s; the driver loop" % dt):
+        model.simulate(cfg(f"sim.dt_s={dt}", "sim.output_dt_s=1"))
+
+
+def test_a_vehicle_without_mass_is_refused_naming_the_mass():
+    with pytest.raises(ConfigError, match=r"sim.dt_s=0.1: expected at most .* on vehicle.mass_kg=1e-09"):
+        model.simulate(cfg("vehicle.mass_kg=1e-9"))
+
+
+def test_an_unphysical_gear_fails_the_run_checks_naming_the_gear():
+    with pytest.raises(RunCheckError, match=r"motor.gear_ratio=1000000000.0"):
+        model.simulate(cfg("motor.gear_ratio=1e9", "sim.duration_s=60"))
+
+
+def test_a_pack_driven_beyond_its_c_rate_fails_the_run_checks():
+    with pytest.raises(RunCheckError, match=r"beyond sim.checks.c_rate_max=10.0"):
+        model.simulate(cfg("battery.cells_in_parallel=1", "sim.duration_s=420"))  # the 40 km/h pull at 400 s
+
+
+def test_the_energy_balance_bound_is_the_configured_one():
+    with pytest.raises(RunCheckError, match=r"beyond sim.checks.balance_residual_max=1e-12"):
+        model.simulate(cfg("sim.checks.balance_residual_max=1e-12", "sim.duration_s=60"))
+
+
+def test_the_residual_is_relative_to_the_energy_moved_not_to_the_net():
+    # downhill: the cells take back nearly what they give, so the net released is near zero
+    s = model.simulate(cfg("cycle.breakpoints=[[0,0],[10,30],[300,30]]", "cycle.grade_deg=-1.5",
+                           "sim.duration_s=300")).summary
+    moved = abs(s["balance_chemical_released_j"]) + sum(
+        abs(s[f"balance_{k}"]) for k in ("aero_j", "rolling_j", "grade_j", "kinetic_j", "brake_j", "gear_loss_j",
+                                         "motor_loss_j", "wiring_loss_j", "cell_ohmic_loss_j", "cell_rc_loss_j",
+                                         "cell_rc_stored_j"))
+    assert s["balance_residual_rel"] == pytest.approx(s["balance_residual_j"] / (0.5 * moved))
+    assert abs(s["balance_residual_rel"]) < 5e-4
+
+
+def test_a_key_unknown_to_the_schema_is_refused_with_the_likely_one():
+    with pytest.raises(ConfigError, match=r"vehicle.mas_kg: not a config key \(did you mean vehicle.mass_kg\?\)"):
+        model.simulate(cfg("+vehicle.mas_kg=300"))
+
+
+def test_an_unknown_top_level_key_is_refused():
+    with pytest.raises(ConfigError, match=r"vehicel: not a config key \(did you mean vehicle\?\)"):
+        model.simulate(cfg("+vehicel.mass_kg=300"))
+
+
+def run_app(*overrides, tmp):
+    return subprocess.run([sys.executable, "-m", "model", f"hydra.run.dir={tmp}", *overrides],
+                          cwd=ROOT, capture_output=True, text=True, env={**os.environ, "PYTHONPATH": ROOT})
+
+
+def test_the_app_exits_non_zero_on_a_failed_check_and_writes_nothing(tmp_path):
+    out = tmp_path / "run"
+    proc = run_app("motor.gear_ratio=1e9", "sim.duration_s=30", tmp=out)
+    assert proc.returncode == 3
+    assert "the run fails its checks" in proc.stderr + proc.stdout
+    assert not (out / "timeseries.parquet").exists()
+
+
+def test_the_app_exits_non_zero_on_a_typo_that_hydra_suggests(tmp_path):
+    proc = run_app("+vehicle.mas_kg=300", tmp=tmp_path / "run")
+    assert proc.returncode == 2
+    assert "did you mean vehicle.mass_kg" in proc.stderr + proc.stdout
