@@ -1,4 +1,4 @@
-"""The paper's 1000 s run: conservation, Coulomb counting, convergence, tracking."""
+"""The paper's 1000 s run: conservation, Coulomb counting (test_every_cycle: the same promises on every cycle)."""
 
 import numpy as np
 import pytest
@@ -33,13 +33,6 @@ def test_module_voltages_add_up_to_the_pack_voltage_less_wiring(reference):
     assert np.allclose(modules - 0.05 * ts.current_a, ts.voltage_v, atol=1e-9)
 
 
-def test_energy_is_conserved_within_half_a_percent(reference):
-    s = reference.summary
-    # battery energy out = wheel work + every loss (gear, motor, brake, cell ohmic and RC, wiring)
-    assert abs(s["balance_residual_rel"]) < 5e-3
-    assert s["balance_chemical_released_j"] > 0
-
-
 def test_terminal_energy_is_chemical_energy_less_cell_and_wiring_losses(reference):
     s = reference.summary
     cell_losses = (s["balance_cell_ohmic_loss_j"] + s["balance_cell_rc_loss_j"] + s["balance_cell_rc_stored_j"]
@@ -64,18 +57,6 @@ def test_traction_less_regeneration_is_net_energy(reference):
     s = reference.summary
     assert s["energy_traction_kwh"] - s["energy_regen_kwh"] == pytest.approx(s["energy_kwh"], rel=1e-12)
     assert s["energy_regen_kwh"] > 0
-
-
-def test_halving_the_time_step_moves_energy_and_soc_drop_less_than_0_2_percent(reference):
-    fine = model.simulate(cfg("sim.dt_s=0.05", "sim.output_dt_s=0.1")).summary
-    s = reference.summary
-    assert fine["energy_kwh"] == pytest.approx(s["energy_kwh"], rel=2e-3)
-    drop, drop_fine = s["soc_initial"] - s["soc_final"], fine["soc_initial"] - fine["soc_final"]
-    assert drop_fine == pytest.approx(drop, rel=2e-3)
-
-
-def test_driver_tracks_the_cycle_within_1_kmh(reference):
-    assert reference.summary["speed_error_max_kmh"] < 1.0
 
 
 def test_linear_range_starts_at_r_full_and_follows_soc(reference):
@@ -108,7 +89,7 @@ def test_no_value_is_nan_or_infinite_but_the_energy_range_before_warm_up(referen
 ], ids=["loss_model", "hill_with_cell_spread"])
 def test_energy_is_conserved_beyond_the_reference(overrides):
     s = model.simulate(cfg(*overrides, "sim.duration_s=600")).summary
-    assert abs(s["balance_residual_rel"]) < 5e-3
+    assert abs(s["balance_residual_rel"]) < 5e-4
 
 
 def test_energy_range_is_remaining_energy_over_specific_energy(reference):
