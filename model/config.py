@@ -324,11 +324,11 @@ def validate(cfg: Config) -> Config:
         raise ConfigError(
             f"battery.soc_initial={b.soc_initial}: expected a value >= battery.soc_min={b.soc_min}"
         )
-    ratio = cfg.sim.output_dt_s / cfg.sim.dt_s
-    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise ConfigError(
-            f"sim.output_dt_s={cfg.sim.output_dt_s}: expected a whole multiple of sim.dt_s={cfg.sim.dt_s}"
-        )
+    for key in ("output_dt_s", "duration_s"):
+        value = getattr(cfg.sim, key)
+        ratio = value / cfg.sim.dt_s
+        if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
+            raise ConfigError(f"sim.{key}={value}: expected a whole multiple of sim.dt_s={cfg.sim.dt_s}")
     _check_step(cfg)
     return cfg
 

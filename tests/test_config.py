@@ -37,6 +37,8 @@ def test_the_study_override_keys_exist(override):
     ("battery.modules_in_series=0", r"battery.modules_in_series=0: expected a value >= 1"),
     ("motor.loss_model=magic", r"motor.loss_model='magic': expected one of"),
     ("sim.output_dt_s=0.15", r"sim.output_dt_s=0.15: expected a whole multiple of sim.dt_s"),
+    ("sim.duration_s=1000.05", r"sim.duration_s=1000.05: expected a whole multiple of sim.dt_s=0.1"),
+    ("sim.duration_s=0.01", r"sim.duration_s=0.01: expected a whole multiple of sim.dt_s=0.1"),
     ("battery.cell.ocv_v=[3.5,3.6]", r"battery.cell.ocv_v: has 2 values, expected 7"),
     ("cycle.breakpoints=[[0,0],[10,-3]]", r"cycle.breakpoints=.*expected speeds >= 0"),
     ("cycle.breakpoints=[[0,0],[10,5],[5,5]]", r"expected increasing values"),
