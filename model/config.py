@@ -129,13 +129,27 @@ class GradeProfileConfig:
 
 
 @dataclass
+class CycleColumnsConfig:
+    """Which CSV column holds what; null = not in the file."""
+    time: Optional[str] = _f("time_s", "time column (s); null for a cycle given against distance")
+    speed: str = _f("speed_kmh", "speed column, in cycle.speed_unit")
+    distance: Optional[str] = _f(None, "distance column (m); without it distance integrates the speed")
+    altitude: Optional[str] = _f(None, "altitude column (m): the grade is atan(d altitude / d distance)")
+    grade: Optional[str] = _f(None, "grade column, in cycle.grade_unit")
+
+
+@dataclass
 class CycleConfig:
     name: str = _f("atv_competition", "label of the cycle")
     source: str = _f("breakpoints", "breakpoints | csv | mat", choices=("breakpoints", "csv", "mat"))
     breakpoints: List[Any] = _f([], "[time_s, speed_kmh] pairs (source=breakpoints)")
     path: Optional[str] = _f(None, "file to read (source=csv or mat); relative to the project root")
+    columns: CycleColumnsConfig = field(default_factory=CycleColumnsConfig)
+    speed_unit: str = _f("kmh", "speed unit of the file (csv or mat)", choices=("kmh", "mps", "mph"))
+    grade_unit: str = _f("percent", "unit of columns.grade: percent (100 rise/run) or deg",
+                         choices=("percent", "deg"))
+    time_offset_s: Optional[float] = _f(None, "file time that is the run's t = 0; default: the first sample")
     mat_variable: Optional[str] = _f(None, "variable in the .mat file; default: the only one")
-    mat_speed_unit: str = _f("kmh", "speed unit in the .mat file", choices=("kmh", "mps", "mph"))
     sample_dt_s: float = _f(0.1, "resampling step of the reference", gt=0)
     repeat: bool = _f(True, "repeat the cycle when the run is longer")
     grade_deg: float = _f(0.0, "constant road grade (unless grade_profile is given)", gt=-45, lt=45)
@@ -253,7 +267,27 @@ def _check_cycle(cycle: CycleConfig) -> None:
             raise ConfigError(f"cycle.breakpoints={bp!r}: expected speeds >= 0")
     elif not cycle.path:
         raise ConfigError(f"cycle.path={cycle.path!r}: expected a file path for cycle.source={cycle.source}")
+    col = cycle.columns
+    file_grade = [k for k in ("altitude", "grade") if getattr(col, k)]
+    if cycle.source != "csv":
+        # breakpoints and .mat carry time and speed only
+        for k in ("distance", "altitude", "grade"):
+            if getattr(col, k):
+                raise ConfigError(f"cycle.columns.{k}={getattr(col, k)!r}: read from CSV files only; "
+                                  f"expected null for cycle.source={cycle.source}")
+    elif not col.time and not col.distance:
+        raise ConfigError("cycle.columns.time=null: expected cycle.columns.distance for a cycle given "
+                          "against distance, or a time column")
+    if not col.time and cycle.time_offset_s is not None:
+        raise ConfigError(f"cycle.time_offset_s={cycle.time_offset_s}: expected null for a cycle given "
+                          "against distance (cycle.columns.time=null), which starts at t = 0")
+    if len(file_grade) == 2:
+        raise ConfigError(f"cycle.columns: altitude={col.altitude!r} and grade={col.grade!r} both give the "
+                          "grade; expected one of them")
     gp = cycle.grade_profile
+    if file_grade and (gp.distance_m or gp.grade_deg or cycle.grade_deg != 0):
+        raise ConfigError(f"cycle.columns.{file_grade[0]}={getattr(col, file_grade[0])!r}: the file gives the "
+                          "grade, so expected cycle.grade_profile empty and cycle.grade_deg=0")
     if gp.distance_m or gp.grade_deg:
         if len(gp.distance_m) != len(gp.grade_deg):
             raise ConfigError(

@@ -114,3 +114,268 @@ def test_grade_profile_is_applied_by_distance():
     ts = res.timeseries
     assert ts.loc[ts.distance_km < 0.099, "grade_deg"].max() == pytest.approx(0.0)
     assert ts.loc[ts.distance_km > 0.102, "grade_deg"].min() == pytest.approx(5.0)
+
+
+# --------------------------------------------------------------------------
+# logged drives: the run's t = 0 is the cycle's first sample
+
+
+def _csv(tmp_path, text, name="c.csv"):
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+def _load(*overrides):
+    return cycle.from_config(to_config(cfg(*overrides)).cycle)
+
+
+def test_cycle_starting_at_100_s_is_played_from_its_first_sample(tmp_path):
+    import model
+
+    path = _csv(tmp_path, "time_s,speed_kmh\n100,0\n120,10\n140,20\n160,20\n")
+    res = model.simulate(cfg("cycle.source=csv", f"cycle.path={path}", "sim.duration_s=60"))
+    ref = res.timeseries.set_index("time_s")["speed_ref_kmh"]
+    assert [ref.loc[t] for t in (0.0, 20.0, 40.0)] == pytest.approx([0.0, 10.0, 20.0])
+
+
+def test_cycle_with_negative_start_time_is_played_from_its_first_sample(tmp_path):
+    c = _load("cycle.source=csv", "cycle.path=" + _csv(tmp_path, "time_s,speed_kmh\n-20,0\n0,36\n20,36\n"))
+    assert c.time_s[0] == 0.0 and c.duration_s == 40.0
+    assert c.speed_at(np.array([0.0, 10.0, 20.0])) == pytest.approx([0.0, 5.0, 10.0])
+
+
+def test_breakpoints_starting_late_start_the_run_too():
+    c = _load("cycle.breakpoints=[[50,0],[60,36],[70,36]]")
+    assert c.speed_at(np.array([0.0, 10.0])) == pytest.approx([0.0, 10.0])
+
+
+def test_time_offset_sets_the_file_time_of_the_runs_start(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh\n100,0\n120,10\n140,20\n160,20\n")
+    c = _load("cycle.source=csv", f"cycle.path={path}", "cycle.time_offset_s=110")
+    assert c.duration_s == 50.0
+    assert c.speed_at(np.array([0.0, 10.0, 30.0])) == pytest.approx(np.array([5.0, 10.0, 20.0]) / 3.6)
+
+
+def test_time_offset_outside_the_file_is_refused(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh\n100,0\n120,10\n")
+    with pytest.raises(ConfigError, match=r"cycle.time_offset_s=90.0: outside .*c.csv.*\[100, 120\)"):
+        _load("cycle.source=csv", f"cycle.path={path}", "cycle.time_offset_s=90")
+
+
+# --------------------------------------------------------------------------
+# columns and units from the config
+
+
+def test_csv_columns_and_speed_unit_come_from_the_config(tmp_path):
+    path = _csv(tmp_path, "# logged 2024-05-01\nt,v_mph,note\n0,0,start\n10,10,x\n")
+    c = _load("cycle.source=csv", f"cycle.path={path}", "cycle.columns.time=t", "cycle.columns.speed=v_mph",
+              "cycle.speed_unit=mph")
+    assert c.speed_mps[-1] == pytest.approx(4.4704)
+
+
+def test_mat_speed_unit_is_the_same_key(tmp_path):
+    path = tmp_path / "driveCycle.mat"
+    savemat(path, {"driveCycle": np.array([[0.0, 0.0], [10.0, 3.0]])})
+    c = _load("cycle.source=mat", f"cycle.path={path}", "cycle.speed_unit=mps")
+    assert c.speed_mps[-1] == pytest.approx(3.0)
+
+
+def test_old_mat_speed_unit_key_is_gone():
+    with pytest.raises(Exception, match="mat_speed_unit"):
+        to_config(cfg("cycle.mat_speed_unit=mps"))
+
+
+# --------------------------------------------------------------------------
+# grade from the file, against distance
+
+
+def test_altitude_column_gives_atan_of_rise_over_distance_and_survives_stops(tmp_path):
+    # 10 m/s: 100 m per 10 s; stationary samples at 20-30 s (altitude noise there adds no distance)
+    path = _csv(tmp_path, "time_s,speed_kmh,alt_m\n0,36,0\n10,36,5\n10.5,0,5.2\n20,0,5.3\n20.5,36,5.3\n"
+                          "30,36,0.3\n")
+    c = to_config(cfg("cycle.source=csv", f"cycle.path={path}", "cycle.columns.altitude=alt_m",
+                      "cycle.repeat=false")).cycle
+    d, g = cycle.grade_table(c)
+    grade_at = lambda s: np.interp(s, d, g)  # noqa: E731  (as the loop reads the table)
+    assert grade_at(50.0) == pytest.approx(np.arctan(5 / 100))
+    assert np.all(np.isfinite(g))
+    assert grade_at(150.0) == pytest.approx(np.arctan(-5.0 / 95.0), rel=1e-3)
+
+
+def test_altitude_grade_keeps_the_climb_of_each_segment(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh,alt_m\n0,36,0\n10,36,3\n20,36,10\n30,36,4\n")
+    d, g = cycle.grade_table(to_config(cfg("cycle.source=csv", f"cycle.path={path}", "cycle.columns.altitude=alt_m",
+                                           "cycle.repeat=false")).cycle)
+    s = np.linspace(0.0, 300.0, 300_001)
+    assert np.trapezoid(np.tan(np.interp(s, d, g)), s) == pytest.approx(4.0, abs=1e-3)  # end altitude
+
+
+def test_grade_column_in_percent_or_degrees(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh,grade\n0,36,0\n10,36,10\n20,36,10\n")
+    base = ("cycle.source=csv", f"cycle.path={path}", "cycle.columns.grade=grade", "cycle.repeat=false")
+    d, g = cycle.grade_table(to_config(cfg(*base)).cycle)
+    assert (d[-1], g[-1]) == pytest.approx((200.0, np.arctan(0.10)))
+    d, g = cycle.grade_table(to_config(cfg(*base, "cycle.grade_unit=deg")).cycle)
+    assert g[-1] == pytest.approx(np.deg2rad(10.0))
+
+
+def test_distance_column_places_the_grade(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh,dist_m,grade\n0,36,1000,0\n10,36,1050,5\n20,36,1100,5\n")
+    d, g = cycle.grade_table(to_config(cfg("cycle.source=csv", f"cycle.path={path}", "cycle.columns.grade=grade",
+                                           "cycle.columns.distance=dist_m", "cycle.repeat=false")).cycle)
+    assert d[:3].tolist() == [0.0, 50.0, 100.0]
+
+
+def test_file_grade_repeats_with_the_cycle(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh,alt_m\n0,36,0\n10,36,5\n20,36,0\n")
+    d, g = cycle.grade_table(to_config(cfg("cycle.source=csv", f"cycle.path={path}",
+                                           "cycle.columns.altitude=alt_m")).cycle)
+    assert np.all(np.diff(d) > 0)
+    assert np.interp([50.0, 150.0, 250.0, 350.0, 5050.0], d, g) == pytest.approx(
+        np.arctan([0.05, -0.05, 0.05, -0.05, 0.05]))
+
+
+def test_altitude_climb_is_the_grade_work_of_the_run(tmp_path):
+    import model
+
+    path = _csv(tmp_path, "time_s,speed_kmh,alt_m\n0,0,0\n10,20,0\n60,20,0\n160,20,10\n200,20,10\n220,0,10\n"
+                          "300,0,10\n")
+    res = model.simulate(cfg("cycle.source=csv", f"cycle.path={path}", "cycle.columns.altitude=alt_m",
+                             "cycle.repeat=false", "sim.duration_s=300"))
+    m, g = 270.0, 9.81
+    assert res.summary["balance_grade_j"] == pytest.approx(m * g * 10.0, rel=0.01)
+
+
+def test_grade_from_the_file_and_the_config_is_refused(tmp_path):
+    path = _csv(tmp_path, "time_s,speed_kmh,alt_m\n0,0,0\n10,36,1\n")
+    with pytest.raises(ConfigError, match=r"cycle.columns.altitude='alt_m': the file gives the grade"):
+        to_config(cfg("cycle.source=csv", f"cycle.path={path}", "cycle.columns.altitude=alt_m", "cycle.grade_deg=2"))
+    with pytest.raises(ConfigError, match=r"altitude='alt_m' and grade='g' both give the grade"):
+        to_config(cfg("cycle.source=csv", f"cycle.path={path}", "cycle.columns.altitude=alt_m",
+                      "cycle.columns.grade=g"))
+
+
+# --------------------------------------------------------------------------
+# cycles given against distance
+
+
+def _by_distance(tmp_path, text):
+    return _load("cycle.source=csv", "cycle.path=" + _csv(tmp_path, text), "cycle.columns.time=null",
+                 "cycle.columns.distance=distance_m")
+
+
+def test_cycle_against_distance_gets_its_time_from_ds_over_mean_speed(tmp_path):
+    c = _by_distance(tmp_path, "distance_m,speed_kmh\n0,36\n100,36\n200,72\n")
+    assert c.time_s == pytest.approx([0.0, 10.0, 10.0 + 100.0 / 15.0])
+    assert c.distance_m == pytest.approx(200.0)
+
+
+def test_cycle_against_distance_may_start_and_end_at_rest(tmp_path):
+    c = _by_distance(tmp_path, "distance_m,speed_kmh\n0,0\n50,36\n100,0\n")
+    assert c.time_s == pytest.approx([0.0, 10.0, 20.0])
+
+
+def test_cycle_against_distance_cannot_stop_inside(tmp_path):
+    with pytest.raises(ConfigError, match=r"c.csv.*'speed_kmh', line 3: speed 0 inside a cycle given against"):
+        _by_distance(tmp_path, "distance_m,speed_kmh\n0,36\n50,0\n100,36\n")
+
+
+def test_cycle_against_distance_needs_increasing_distance(tmp_path):
+    with pytest.raises(ConfigError, match=r"distance must increase, but line 3 has distance_m=0 after 0"):
+        _by_distance(tmp_path, "distance_m,speed_kmh\n0,36\n0,36\n100,36\n")
+
+
+def test_cycle_without_time_or_distance_column_is_refused():
+    with pytest.raises(ConfigError, match=r"cycle.columns.time=null: expected cycle.columns.distance"):
+        to_config(cfg("cycle.source=csv", "cycle.path=x.csv", "cycle.columns.time=null"))
+
+
+# --------------------------------------------------------------------------
+# every bad file: a ConfigError naming the file and what is wrong
+
+
+def _refused(tmp_path, content, match, name="bad.csv"):
+    path = tmp_path / name
+    path.write_bytes(content if isinstance(content, bytes) else content.encode())
+    with pytest.raises(ConfigError, match=match):
+        _load(f"cycle.source={'mat' if name.endswith('.mat') else 'csv'}", f"cycle.path={path}")
+
+
+def test_empty_csv_is_refused(tmp_path):
+    _refused(tmp_path, "", r"bad.csv.*empty .*expected a header line time_s,speed_kmh")
+
+
+def test_comments_only_csv_is_refused(tmp_path):
+    _refused(tmp_path, "# nothing here\n\n", r"bad.csv.*empty")
+
+
+def test_header_only_csv_is_refused(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n", r"bad.csv.*a header \(time_s,speed_kmh\) but no data rows")
+
+
+def test_single_row_csv_is_refused(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n", r"bad.csv.*1 sample\(s\); expected at least two")
+
+
+def test_text_cell_names_column_and_line(tmp_path):
+    _refused(tmp_path, "# comment\ntime_s,speed_kmh\n0,0\n1,fast\n", r"bad.csv.*'speed_kmh', line 4: 'fast' is not")
+
+
+def test_empty_cell_names_column_and_line(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n,3\n", r"bad.csv.*'time_s', line 3: an empty cell")
+
+
+def test_short_row_names_the_line(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n1\n", r"bad.csv.*line 3 has 1 field\(s\); expected 2")
+
+
+def test_non_utf8_csv_is_refused(tmp_path):
+    _refused(tmp_path, b"time_s,speed_kmh\n0,0\n1,5\xff\n", r"bad.csv.*not UTF-8 text: byte 0xff on line 3")
+
+
+def test_nan_names_column_and_line(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n1,nan\n", r"bad.csv.*'speed_kmh', line 3: nan; expected a finite")
+
+
+def test_duplicate_time_is_refused(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n1,5\n1,6\n",
+             r"bad.csv.*time must increase, but line 4 has time_s=1 after 1 on line 3 \(a duplicate\)")
+
+
+def test_decreasing_time_is_refused(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n2,5\n1,6\n",
+             r"bad.csv.*time must increase, but line 4 has time_s=1 after 2 on line 3 \(it goes back\)")
+
+
+def test_negative_speed_names_column_and_line(tmp_path):
+    _refused(tmp_path, "time_s,speed_kmh\n0,0\n1,-5\n", r"bad.csv.*'speed_kmh', line 3: -5; expected speeds >= 0")
+
+
+def test_missing_column_lists_what_was_found(tmp_path):
+    _refused(tmp_path, "time,speed\n0,0\n1,5\n",
+             r"bad.csv.*missing column\(s\) \['time_s', 'speed_kmh'\].*found \['time', 'speed'\]")
+
+
+def test_truncated_mat_is_refused(tmp_path):
+    path = tmp_path / "whole.mat"
+    savemat(path, {"driveCycle": np.column_stack([np.arange(100.0), np.ones(100)])})
+    _refused(tmp_path, path.read_bytes()[:300], r"bad.mat.*not a readable MATLAB .mat file", name="bad.mat")
+
+
+def test_garbage_mat_is_refused(tmp_path):
+    _refused(tmp_path, b"this is not a mat file at all" * 10, r"bad.mat.*not a readable MATLAB", name="bad.mat")
+
+
+def test_mat_with_text_is_refused(tmp_path):
+    path = tmp_path / "bad.mat"
+    savemat(path, {"driveCycle": "fast"})
+    with pytest.raises(ConfigError, match=r"bad.mat.*variable 'driveCycle'.*expected"):
+        _load("cycle.source=mat", f"cycle.path={path}")
+
+
+def test_mat_with_nan_is_refused(tmp_path):
+    path = tmp_path / "bad.mat"
+    savemat(path, {"driveCycle": np.array([[0.0, 0.0], [1.0, np.nan]])})
+    with pytest.raises(ConfigError, match=r"bad.mat.*driveCycle speed', sample 2: nan"):
+        _load("cycle.source=mat", f"cycle.path={path}")
