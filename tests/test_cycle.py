@@ -379,3 +379,85 @@ def test_mat_with_nan_is_refused(tmp_path):
     savemat(path, {"driveCycle": np.array([[0.0, 0.0], [1.0, np.nan]])})
     with pytest.raises(ConfigError, match=r"bad.mat.*driveCycle speed', sample 2: nan"):
         _load("cycle.source=mat", f"cycle.path={path}")
+
+
+# --------------------------------------------------------------------------
+# the test set of standard cycles shipped in conf/cycle/
+
+PUBLISHED = {  # name: (duration_s, peak_kmh), from the cycle's definition
+    "atv_competition": (600.0, 40.0),
+    "ece15": (195.0, 50.0),
+    "sae_j227a_b": (72.0, 20 * 1.609344),
+    "sae_j227a_c": (80.0, 30 * 1.609344),
+    "ece15_hill": (195.0, 50.0),
+}
+
+
+def _shipped(name):
+    """As the brief of the test set has it: compose cycle=<name>, then build the cycle."""
+    import model
+
+    c = to_config(model.compose(["cycle=" + name])).cycle
+    return c, cycle.from_config(c)
+
+
+def test_test_set_names_the_shipped_cycles():
+    import os
+
+    assert set(cycle.TEST_SET) == set(PUBLISHED)
+    for name in cycle.TEST_SET:
+        assert os.path.exists(os.path.join(os.path.dirname(__file__), "..", "conf", "cycle", name + ".yaml"))
+
+
+@pytest.mark.parametrize("name", cycle.TEST_SET)
+def test_shipped_cycle_has_its_published_duration_and_peak_speed(name):
+    c, cyc = _shipped(name)
+    duration_s, peak_kmh = PUBLISHED[name]
+    assert c.name == name
+    assert cyc.duration_s == pytest.approx(duration_s)
+    assert cyc.peak_speed_kmh == pytest.approx(peak_kmh, rel=1e-6)
+    assert cyc.peak_speed_kmh <= 63.0  # within the ATV's top speed
+
+
+def test_ece15_duration_idle_and_distance_match_regulation_83():
+    _, ece = _shipped("ece15")
+    assert (ece.duration_s, ece.idle_s) == (195.0, 60.0)
+    # R83 6.1.1: 1.013 km; the breakpoints of Annex 4a give 1.0183 km (+0.5 %)
+    assert ece.distance_m == pytest.approx(1013.0, rel=0.01)
+    assert ece.distance_m == pytest.approx(1018.33, abs=0.01)
+
+
+@pytest.mark.parametrize("name, mph, phases_s, coast_end_kmh", [
+    ("sae_j227a_b", 20, (19, 19, 4, 5, 25), 28.5),
+    ("sae_j227a_c", 30, (18, 20, 8, 9, 25), 36.8),
+])
+def test_sae_j227a_phases_and_the_coast_end_speed_from_this_vehicles_road_load(name, mph, phases_s, coast_end_kmh):
+    _, cyc = _shipped(name)
+    accel, cruise, coast, brake, idle = np.cumsum(phases_s)
+    v_top = mph * 0.44704
+    at = lambda t: float(cyc.speed_at(np.array([float(t)]))[0])  # noqa: E731
+    assert (at(accel), at(cruise)) == pytest.approx((v_top, v_top))
+    assert at(brake) == 0.0 and cyc.idle_s == pytest.approx(phases_s[-1]) and cyc.duration_s == idle
+    veh = to_config(cfg()).vehicle
+    decel = (0.5 * veh.air_density_kg_m3 * veh.drag_coefficient * veh.frontal_area_m2 * v_top**2
+             + veh.rolling_resistance * veh.mass_kg * veh.gravity_m_s2) / veh.mass_kg
+    assert coast_end_kmh == pytest.approx(round((v_top - decel * phases_s[2]) * 3.6, 1))
+    assert at(coast) * 3.6 == pytest.approx(coast_end_kmh)
+
+
+def test_ece15_hill_climbs_and_comes_back_down_within_a_pass():
+    c, cyc = _shipped("ece15_hill")
+    d, g = cycle.grade_table(c)
+    s = np.linspace(0.0, cyc.distance_m, 200_001)
+    altitude = np.concatenate([[0.0], np.cumsum(np.tan(np.interp(s, d, g))[1:] * np.diff(s))])
+    assert altitude.max() == pytest.approx(18.0, abs=0.01)
+    assert altitude[-1] == pytest.approx(0.0, abs=0.01)
+    assert np.interp(750.0, d, g) == pytest.approx(-np.arctan(0.06), rel=1e-4)
+
+
+def test_ece15_hill_regenerates_on_the_descent():
+    import model
+
+    res = model.simulate(cfg("cycle=ece15_hill", "sim.duration_s=195"))
+    assert res.summary["energy_regen_kwh"] > 0.01
+    assert res.timeseries["grade_deg"].min() == pytest.approx(-3.43363, rel=1e-4)

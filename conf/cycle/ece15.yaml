@@ -1,0 +1,11 @@
+# ECE-15 urban cycle (UNECE Regulation No. 83, Annex 4a, Table 1): 195 s, 60 s idle,
+# peak 50 km/h, 1.018 km from its breakpoints (published: 1.013 km). The CSV holds
+# the segment definition it is written from, and its source.
+name: ece15
+source: csv
+path: conf/cycle/data/ece15.csv
+columns: {time: time_s, speed: speed_kmh, distance: null, altitude: null, grade: null}
+speed_unit: kmh
+repeat: true
+grade_deg: 0.0
+grade_profile: {distance_m: [], grade_deg: []}
