@@ -169,8 +169,15 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
     integral = 0.0
     deriv = 0.0
     err_prev = 0.0
-    torque = 0.0
+    torque = 0.0   # applied over the last step (recorded, booked)
+    t_lag = 0.0    # the torque loop's state
+    # The torque loop is a first-order lag under a command held over the step:
+    # its state at the end of the step decays by `lag`, and the torque the step
+    # applies is the lag's exact mean over the step, which decays by `lag_mean`
+    # (as the RC branch of the cells is integrated), so the step's work does not
+    # depend on how the lag compares with the step.
     lag = math.exp(-dt / mp.lag) if mp.lag > 0.0 else 0.0
+    lag_mean = (1.0 - lag) * mp.lag / dt if mp.lag > 0.0 else 0.0
     gear = mp.gear_ratio
 
     # t = 0: at rest, no current; the terminal voltage is the open-circuit one.
@@ -219,8 +226,8 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
             t_cmd = max(vehicle.motor_torque_for_force(dp.regen_fraction * demand, gear, vp), -t_gen)
         else:
             t_cmd = 0.0
-        t_step = t_cmd + (torque - t_cmd) * lag
-        t_step = min(max(t_step, -t_gen), t_mot)
+        t_end = t_cmd + (t_lag - t_cmd) * lag
+        t_step = min(max(t_cmd + (t_lag - t_cmd) * lag_mean, -t_gen), t_mot)
 
         # 3. brakes, motion over the step, and the pack current that pays for it
         f_tract, f_brake, v_new, ds, p_elec = _motion(t_step, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp)
@@ -245,6 +252,8 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
                 acc[A_REGENLIM] += dt
             else:
                 acc[A_DERATED] += dt
+        # the lag's state; where the pack derated the step, the torque it allowed
+        t_lag = t_step if step_limit != LIMIT_NONE else min(max(t_end, -t_gen), t_mot)
         torque = t_step
         current = i_step
         limit = step_limit
