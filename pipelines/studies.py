@@ -16,7 +16,9 @@ job, and every error names the study file and the key.
 
 A point's id is ``key=value`` per axis, joined by ``,`` (Hydra's own
 override_dirname style), so ``results/gear_ratio/motor.gear_ratio=6/``
-reads as what it ran.
+reads as what it ran. An id is a folder name and a Snakemake wildcard, so
+values are literal (no ``${...}`` interpolation), made of a safe set of
+characters, and ids fit a file name (255 bytes).
 """
 
 from __future__ import annotations
@@ -36,7 +38,17 @@ STUDY_KEYS = ("description", "scenario", "mode", "axes")
 MODES = ("product", "zip")
 BASE_POINT = "base"  # the id of the one point of a study without axes
 _NAME = re.compile(r"^[A-Za-z0-9_-]+$")
-_FORBIDDEN_IN_VALUE = ("/", ",", "=")
+# A value goes into a point id, i.e. a folder name and a Snakemake wildcard: braces
+# would be read as wildcards, '/' as a folder, ',' and '=' would make the id ambiguous,
+# a NUL byte cannot be in a path. Numbers, booleans and file names of conf/ fit this set.
+_SAFE_VALUE = re.compile(r"^[A-Za-z0-9._+-]+$")
+SAFE_VALUE_CHARS = "ASCII letters, digits, '.', '_', '+' and '-'"
+# One path component (file or folder name) on Linux and macOS file systems.
+NAME_MAX = 255
+# The longest names made of a point id and a study name (pipelines/*.smk):
+# results/logs/simulate_point/<study>/<point>.log and report/figures/study_<study>.png.
+POINT_NAME_EXTRA = len(".log")
+STUDY_NAME_EXTRA = len("study_.png")
 
 
 class StudyError(ValueError):
@@ -78,6 +90,7 @@ def format_value(value: Any) -> str:
 def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
     """The values of one axis, from Hydra sweep text, a single value or a YAML list."""
     from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.core.override_parser.types import QuotedString
 
     where = f"{path}: axes.{key}"
     if raw is None or (isinstance(raw, (str, list)) and len(raw) == 0):
@@ -94,22 +107,52 @@ def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
         if override.is_sweep_override():
             if not override.is_discrete_sweep():
                 raise StudyError(f"{where}={raw!r}: expected discrete values (a,b,c / range / choice), not an interval")
-            values = list(override.sweep_iterator())
+            # A quoted element of a sweep ('a b', '7') comes back as a QuotedString, not its text.
+            values = [v.text if isinstance(v, QuotedString) else v for v in override.sweep_iterator()]
         else:
             values = [override.value()]
     if not values:
         raise StudyError(f"{where}={raw!r}: the axis has no values")
     for v in values:
-        if isinstance(v, (dict, list)):
-            raise StudyError(f"{where}: value {v!r} is a {type(v).__name__}; expected a scalar per point")
-        text = format_value(v)
-        if any(ch in text for ch in _FORBIDDEN_IN_VALUE):
-            raise StudyError(f"{where}: value {v!r} contains one of {_FORBIDDEN_IN_VALUE}; a point id cannot")
+        check_value(where, v)
     texts = [format_value(v) for v in values]
     dupes = sorted({t for t in texts if texts.count(t) > 1})
     if dupes:
         raise StudyError(f"{where}: repeated value(s) {dupes}")
     return values
+
+
+def check_value(where: str, value: Any) -> None:
+    """One value of an axis: a literal scalar whose text can be part of a point id."""
+    if isinstance(value, (dict, list)):
+        raise StudyError(f"{where}: value {value!r} is a {type(value).__name__}; expected a scalar per point")
+    text = format_value(value)
+    if "${" in text:
+        raise StudyError(
+            f"{where}: value {text!r} is an interpolation; expected a literal value (a resolver such as "
+            "oc.env or now would make a result depend on the machine or the hour, not on conf/)"
+        )
+    if not _SAFE_VALUE.match(text):
+        bad = sorted({ch for ch in text if not _SAFE_VALUE.match(ch)}) or ["nothing (empty)"]
+        raise StudyError(
+            f"{where}: value {text!r} has {', '.join(map(repr, bad))}; a value is part of the point's folder "
+            f"name, so expected only {SAFE_VALUE_CHARS}"
+        )
+
+
+def check_names(study: str, path: str, points: List["Point"]) -> None:
+    """Every file name made of the study's name and its point ids fits NAME_MAX bytes."""
+    if len(study.encode()) + STUDY_NAME_EXTRA > NAME_MAX:
+        raise StudyError(f"{path}: the study name is {len(study.encode())} bytes; expected at most "
+                         f"{NAME_MAX - STUDY_NAME_EXTRA} (report/figures/study_<name>.png is a file name)")
+    for p in points:
+        size = len(p.id.encode())
+        if size + POINT_NAME_EXTRA > NAME_MAX:
+            raise StudyError(
+                f"{path}: point {p.id[:60]}... has an id of {size} bytes; expected at most "
+                f"{NAME_MAX - POINT_NAME_EXTRA} (it names the point's folder and log file): "
+                "use shorter values or fewer axes"
+            )
 
 
 def expand(axes: Dict[str, List[Any]], mode: str, path: str = "<study>") -> List[Point]:
@@ -165,15 +208,21 @@ def read_study(path: str, conf_dir: str) -> Study:
     axes_raw = doc.get("axes") or {}
     if not isinstance(axes_raw, dict):
         raise StudyError(f"{path}: axes={axes_raw!r}; expected a mapping of config key to values")
+    description = doc.get("description") or name
+    if not isinstance(description, str) or "${" in description:
+        raise StudyError(f"{path}: description={str(description)[:80]!r}: expected literal text "
+                         "(no ${...} interpolation)")
     axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
+    points = expand(axes, mode, path)
+    check_names(name, path, points)
     return Study(
         name=name,
         path=path,
-        description=str(doc.get("description") or name),
+        description=description,
         scenario=scenario,
         mode=mode,
         axes=axes,
-        points=tuple(expand(axes, mode, path)),
+        points=tuple(points),
     )
 
 

@@ -86,6 +86,12 @@ def test_int_and_float_values_keep_their_type(conf):
         "motor.gear_ratio=6", "motor.gear_ratio=6.5", "motor.gear_ratio=7.0"]
 
 
+def test_a_quoted_value_in_a_sweep_is_its_text(conf):
+    write_study(conf, "quoted", "axes:\n  motor: pmsm_8p4kw_losses, 'pmsm_8p4kw'\n")
+    s, _ = load(conf)
+    assert [p.values["motor"] for p in s["quoted"].points] == ["pmsm_8p4kw_losses", "pmsm_8p4kw"]
+
+
 def test_a_study_without_axes_is_one_base_point(conf):
     write_study(conf, "ref", "scenario: reference\naxes: {}\n")
     s, _ = load(conf)
@@ -151,6 +157,39 @@ def test_a_bad_study_file_is_refused_naming_the_file_and_key(conf, text, expecte
     message = str(err.value)
     assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
     assert expected in message, message
+
+
+def refused(conf, text):
+    """The message of the StudyError that a study file "bad.yaml" with this text gives."""
+    write_study(conf, "bad", text)
+    with pytest.raises(StudyError) as err:
+        load(conf)
+    message = str(err.value)
+    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
+    return message
+
+
+@pytest.mark.parametrize("value", ['"a{x}"', '"a\\0b"', '"a b"', '"x/y"', '""'])
+def test_a_value_that_cannot_be_part_of_a_folder_name_is_refused_naming_the_allowed_characters(conf, value):
+    message = refused(conf, f"axes:\n  scenario.name: [{value}]\n")
+    assert "axes.scenario.name: value" in message, message
+    assert f"expected only {studies.SAFE_VALUE_CHARS}" in message, message
+
+
+def test_a_point_id_longer_than_a_file_name_is_refused_naming_the_limit(conf):
+    message = refused(conf, "axes:\n  scenario.name: " + "a" * 300 + "\n")
+    assert "has an id of 314 bytes; expected at most 251" in message, message
+
+
+@pytest.mark.parametrize("value", ["'${oc.env:HOME}'", "'${now:%S}'", "['${oc.env:HOME}']", "a, '${now:%S}'"])
+def test_an_interpolation_in_a_study_value_is_refused(conf, value):
+    message = refused(conf, f"axes:\n  scenario.name: {value}\n")
+    assert "axes.scenario.name: value '${" in message and "is an interpolation; expected a literal value" in message
+
+
+def test_an_interpolation_in_the_description_is_refused(conf):
+    message = refused(conf, "description: 'run at ${now:%H}'\naxes: {}\n")
+    assert "description='run at ${now:%H}': expected literal text" in message, message
 
 
 def test_the_projects_studies_reproduce_the_papers_sweeps():
