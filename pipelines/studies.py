@@ -115,11 +115,11 @@ def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
         raise StudyError(f"{where}={raw!r}: the axis has no values")
     for v in values:
         check_value(where, v)
-    texts = [format_value(v) for v in values]
-    dupes = sorted({t for t in texts if texts.count(t) > 1})
-    if dupes:
-        raise StudyError(f"{where}: repeated value(s) {dupes}")
     return values
+
+
+def _repeated(texts: List[str]) -> List[str]:
+    return sorted({t for t in texts if texts.count(t) > 1})
 
 
 def check_value(where: str, value: Any) -> None:
@@ -166,11 +166,20 @@ def expand(axes: Dict[str, List[Any]], mode: str, path: str = "<study>") -> List
             raise StudyError(f"{path}: mode: zip needs axes of equal length, got {lengths}")
         combos = list(zip(*axes.values()))
     else:
+        # A grid with a value twice would run its row twice; in zip mode a value may repeat in other pairs.
+        for key, values in axes.items():
+            dupes = _repeated([format_value(v) for v in values])
+            if dupes:
+                raise StudyError(f"{path}: axes.{key}: repeated value(s) {dupes}; expected each value once")
         combos = list(itertools.product(*axes.values()))
-    return [
+    points = [
         Point(id=",".join(f"{k}={format_value(v)}" for k, v in zip(keys, combo)), values=dict(zip(keys, combo)))
         for combo in combos
     ]
+    dupes = _repeated([p.id for p in points])
+    if dupes:
+        raise StudyError(f"{path}: mode: zip: repeated pair(s) {dupes}; expected each point once")
+    return points
 
 
 # --------------------------------------------------------------------------

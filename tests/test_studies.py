@@ -32,6 +32,16 @@ def load(conf):
     return studies.load(str(conf))
 
 
+def refused(conf, text):
+    """The message of the StudyError that a study file "bad.yaml" with this text gives."""
+    write_study(conf, "bad", text)
+    with pytest.raises(StudyError) as err:
+        load(conf)
+    message = str(err.value)
+    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
+    return message
+
+
 def test_product_mode_spans_the_grid_in_axis_order(conf):
     write_study(conf, "grid", """
         axes:
@@ -59,6 +69,23 @@ def test_zip_mode_pairs_values_side_by_side(conf):
         {"motor.gear_ratio": 6, "vehicle.mass_kg": 240},
         {"motor.gear_ratio": 8, "vehicle.mass_kg": 300},
     ]
+
+
+def test_zip_mode_accepts_distinct_pairs_that_repeat_one_axis_value(conf):
+    write_study(conf, "pairs", """
+        mode: zip
+        axes:
+          motor.gear_ratio: 6, 6
+          vehicle.mass_kg: 240, 300
+    """)
+    s, _ = load(conf)
+    assert [p.id for p in s["pairs"].points] == ["motor.gear_ratio=6,vehicle.mass_kg=240",
+                                                 "motor.gear_ratio=6,vehicle.mass_kg=300"]
+
+
+def test_zip_mode_refuses_a_repeated_pair(conf):
+    message = refused(conf, "mode: zip\naxes:\n  motor.gear_ratio: 6, 6\n  vehicle.mass_kg: 240, 240\n")
+    assert "mode: zip: repeated pair(s) ['motor.gear_ratio=6,vehicle.mass_kg=240']" in message, message
 
 
 def test_point_ids_are_the_same_on_every_load(conf):
@@ -157,16 +184,6 @@ def test_a_bad_study_file_is_refused_naming_the_file_and_key(conf, text, expecte
     message = str(err.value)
     assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
     assert expected in message, message
-
-
-def refused(conf, text):
-    """The message of the StudyError that a study file "bad.yaml" with this text gives."""
-    write_study(conf, "bad", text)
-    with pytest.raises(StudyError) as err:
-        load(conf)
-    message = str(err.value)
-    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
-    return message
 
 
 @pytest.mark.parametrize("value", ['"a{x}"', '"a\\0b"', '"a b"', '"x/y"', '""'])
