@@ -37,6 +37,8 @@ from pipelines import ROOT
 STUDY_KEYS = ("description", "scenario", "mode", "axes")
 MODES = ("product", "zip")
 BASE_POINT = "base"  # the id of the one point of a study without axes
+# A study file is a few lines; a bigger one is a mistake or an attack on the parser.
+MAX_STUDY_BYTES = 64 * 1024
 _NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 # A value goes into a point id, i.e. a folder name and a Snakemake wildcard: braces
 # would be read as wildcards, '/' as a folder, ',' and '=' would make the id ambiguous,
@@ -195,11 +197,37 @@ def read_yaml(path: str) -> Any:
         raise StudyError(f"{path}: not valid YAML ({exc})") from None
 
 
+class _NoAliasLoader(yaml.SafeLoader):
+    """YAML without aliases: ten nested aliases of ten items expand a few lines into 10^10 values."""
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise StudyError(f"line {event.start_mark.line + 1}: alias *{event.anchor}; expected no YAML "
+                             "aliases in a study file (write the values out)")
+        return super().compose_node(parent, index)
+
+
+def read_study_yaml(path: str, shown: str) -> Any:
+    """A study file: at most MAX_STUDY_BYTES, no aliases; errors name it as `shown`."""
+    size = os.path.getsize(path)
+    if size > MAX_STUDY_BYTES:
+        raise StudyError(f"{shown}: {size} bytes; expected a study file of at most {MAX_STUDY_BYTES // 1024} KiB")
+    try:
+        with open(path) as fh:
+            return yaml.load(fh, Loader=_NoAliasLoader)
+    except yaml.YAMLError as exc:
+        raise StudyError(f"{shown}: not valid YAML ({exc})") from None
+    except StudyError as exc:
+        raise StudyError(f"{shown}: {exc}") from None
+
+
 def read_study(path: str, conf_dir: str) -> Study:
     """Parse and check the shape of one study file (not yet its values against the model)."""
     name = os.path.splitext(os.path.basename(path))[0]
-    doc = read_yaml(path)
-    path = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
+    shown = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
+    doc = read_study_yaml(path, shown)
+    path = shown
     if not _NAME.match(name):
         raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
     if not isinstance(doc, dict):
@@ -218,9 +246,10 @@ def read_study(path: str, conf_dir: str) -> Study:
     if not isinstance(axes_raw, dict):
         raise StudyError(f"{path}: axes={axes_raw!r}; expected a mapping of config key to values")
     description = doc.get("description") or name
-    if not isinstance(description, str) or "${" in description:
-        raise StudyError(f"{path}: description={str(description)[:80]!r}: expected literal text "
-                         "(no ${...} interpolation)")
+    if not isinstance(description, str):
+        raise StudyError(f"{path}: description is a {type(description).__name__}; expected text")
+    if "${" in description:
+        raise StudyError(f"{path}: description={description[:80]!r}: expected literal text (no ${{...}} interpolation)")
     axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
     points = expand(axes, mode, path)
     check_names(name, path, points)

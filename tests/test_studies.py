@@ -209,6 +209,24 @@ def test_an_interpolation_in_the_description_is_refused(conf):
     assert "description='run at ${now:%H}': expected literal text" in message, message
 
 
+def test_a_study_file_above_the_size_limit_is_refused(conf):
+    message = refused(conf, "description: " + "x" * (64 * 1024) + "\naxes: {}\n")
+    assert "bytes; expected a study file of at most 64 KiB" in message, message
+
+
+def test_yaml_aliases_in_a_study_file_are_refused_before_they_expand(conf):
+    bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+        f"a{i}: &a{i} [*a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}]\n"
+        for i in range(1, 9))
+    message = refused(conf, f"description: {{{bomb.replace(chr(10), ', ')}}}\naxes: {{}}\n")
+    assert "line 1: alias *a0; expected no YAML aliases in a study file" in message, message
+
+
+def test_a_syntax_error_names_the_study_file_as_in_conf(conf):
+    message = refused(conf, "axes: [\n")
+    assert "not valid YAML" in message, message
+
+
 def test_the_projects_studies_reproduce_the_papers_sweeps():
     s, _ = studies.load(os.path.join(ROOT, "conf"))
     axis_values = {name: {k: v for k, v in st.axes.items()} for name, st in s.items()}
