@@ -40,6 +40,8 @@ BASE_POINT = "base"  # the id of the one point of a study without axes
 # A study file is a few lines; a bigger one is a mistake or an attack on the parser.
 MAX_STUDY_BYTES = 64 * 1024
 _NAME = re.compile(r"^[A-Za-z0-9_-]+$")
+# An axis key: names joined by '.', as in vehicle.mass_kg or a nested group battery.cell.
+_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
 # A value goes into a point id, i.e. a folder name and a Snakemake wildcard: braces
 # would be read as wildcards, '/' as a folder, ',' and '=' would make the id ambiguous,
 # a NUL byte cannot be in a path. Numbers, booleans and file names of conf/ fit this set.
@@ -122,6 +124,16 @@ def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
 
 def _repeated(texts: List[str]) -> List[str]:
     return sorted({t for t in texts if texts.count(t) > 1})
+
+
+def check_key(path: str, key: str) -> None:
+    """An axis key names a config key or group with dots; a '/' would make its point id a nested folder."""
+    if "/" in key:
+        raise StudyError(f"{path}: axes.{key}: '/' in an axis key; expected a nested group written with dots, "
+                         f"{key.replace('/', '.')!r}")
+    if not _KEY.match(key):
+        raise StudyError(f"{path}: axes.{key}: not a config key; expected names of letters, digits and '_' "
+                         "joined by '.' (e.g. vehicle.mass_kg, or a group: motor, battery.cell)")
 
 
 def check_value(where: str, value: Any) -> None:
@@ -250,6 +262,8 @@ def read_study(path: str, conf_dir: str) -> Study:
         raise StudyError(f"{path}: description is a {type(description).__name__}; expected text")
     if "${" in description:
         raise StudyError(f"{path}: description={description[:80]!r}: expected literal text (no ${{...}} interpolation)")
+    for key in axes_raw:
+        check_key(path, str(key))
     axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
     points = expand(axes, mode, path)
     check_names(name, path, points)

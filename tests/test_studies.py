@@ -143,6 +143,19 @@ def test_a_group_axis_chooses_a_config_file(conf):
     assert loss_models == ["constant", "rated_point"]
 
 
+def test_a_nested_group_axis_is_written_with_dots(conf):
+    write_study(conf, "cells", "axes:\n  battery.cell: simscape_default\n")
+    s, configs = load(conf)
+    assert [p.id for p in s["cells"].points] == ["battery.cell=simscape_default"]
+    assert OmegaConf.create(configs["cells"]["battery.cell=simscape_default"]).battery.cell.capacity_ah == 5.0
+
+
+def test_a_slash_in_an_axis_key_is_refused_naming_the_key_with_dots(conf):
+    message = refused(conf, "axes:\n  battery/cell: simscape_default\n")
+    assert "axes.battery/cell: '/' in an axis key; expected a nested group written with dots, 'battery.cell'" \
+        in message, message
+
+
 def test_scenario_sets_the_run_definition(conf):
     write_study(conf, "endurance", "scenario: endurance_4h\naxes: {}\n")
     _, configs = load(conf)
@@ -162,6 +175,8 @@ def test_a_scenario_axis_runs_each_point_in_its_scenario(conf):
     [
         ("descripton: typo\naxes: {}\n", "unknown key 'descripton'"),
         ("axes:\n  vehicle.mass: 240, 300\n", "axes.vehicle.mass: not a config key"),
+        ("axes:\n  +vehicle.extra: 1, 2\n", "axes.+vehicle.extra: not a config key"),
+        ("axes:\n  vehicle.extra: 1, 2\n", "axes.vehicle.extra: not a config key"),
         ("axes:\n  vehicle.mass_kg: ''\n", "axes.vehicle.mass_kg: the axis has no values"),
         ("axes:\n  vehicle.mass_kg: []\n", "axes.vehicle.mass_kg: the axis has no values"),
         ("axes:\n  vehicle.mass_kg:\n", "axes.vehicle.mass_kg: the axis has no values"),
