@@ -339,6 +339,7 @@ class Resolver:
         except ConfigError as exc:
             keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
             raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
+        check_cycle_file(study, point, cfg)
         return cfg
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
@@ -364,6 +365,20 @@ class Resolver:
 
     def yaml(self, study: Study, point: Point) -> str:
         return OmegaConf.to_yaml(self.config(study, point), resolve=True)
+
+
+def check_cycle_file(study: Study, point: Point, cfg) -> None:
+    """A point's cycle file exists, found as the job will find it (model/cycle.py), not when its job runs."""
+    from model.cycle import _resolve
+
+    source, path = cfg.cycle.source, cfg.cycle.path
+    if source not in ("csv", "mat") or os.path.exists(_resolve(path)):
+        return
+    key = "axes.cycle.path" if "cycle.path" in point.values else "cycle.path"
+    raise StudyError(
+        f"{study.path}: point {point.id}: {key}={path!r} (cycle.source={source}): no such file; expected a "
+        f"path that is absolute, relative to the working directory ({os.getcwd()}) or to the project root ({ROOT})"
+    )
 
 
 def load(conf_dir: str) -> Tuple[Dict[str, Study], Dict[str, Dict[str, str]]]:
