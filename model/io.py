@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
+import secrets
 from contextlib import contextmanager
 from typing import Any, Dict, Iterable, Iterator, List, Optional
 
@@ -14,6 +14,21 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 TEMP_SUFFIX = ".tmp"
+
+
+def _new_temporary(directory: str, name: str) -> str:
+    """Create an empty, unique temporary file; its mode is 0666 less the umask, as open() would give.
+
+    (tempfile.mkstemp creates files 0600 whatever the umask, so teammates could
+    not read the results.)
+    """
+    while True:
+        tmp = os.path.join(directory, f".{name}.{os.getpid()}.{secrets.token_hex(4)}{TEMP_SUFFIX}")
+        try:
+            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+            return tmp
+        except FileExistsError:
+            continue
 
 
 @contextmanager
@@ -26,9 +41,7 @@ def atomic_path(path: str) -> Iterator[str]:
     """
     directory = os.path.dirname(os.path.abspath(path))
     os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.{os.getpid()}.", suffix=TEMP_SUFFIX,
-                               dir=directory)
-    os.close(fd)
+    tmp = _new_temporary(directory, os.path.basename(path))
     try:
         yield tmp
         os.replace(tmp, path)
