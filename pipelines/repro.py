@@ -43,6 +43,10 @@ from pipelines.studies import read_yaml
 MANIFEST = "manifest.json"
 
 
+class UnreadableFile(ValueError):
+    """A file of the baseline or the rebuild that cannot be read as what it should be; names the file."""
+
+
 @dataclass(frozen=True)
 class Settings:
     """conf/repro.yaml, paths resolved against the project root."""
@@ -75,9 +79,85 @@ class Settings:
                 raise ValueError(f"{path}: tolerance.{key}={get(f'tolerance.{key}')}: expected rel >= 0 and abs >= 0")
             return rel, abs_
 
-        return cls(os.path.join(root, get("baseline")), os.path.join(root, get("build")),
-                   os.path.join(root, get("diff")), tuple(c.get("skip", [])), tol("figure_data"),
+        def folder(key: str) -> str:
+            value = get(key)
+            if not isinstance(value, str) or not value:
+                raise ValueError(f"{path}: {key}={value!r}: expected a folder path")
+            return os.path.abspath(os.path.join(root, value))
+
+        baseline, build, diff = folder("baseline"), folder("build"), folder("diff")
+        protected = protected_folders(root, conf_dir)
+        for key, where in (("baseline", baseline), ("build", build), ("diff", diff)):
+            reason = misplaced(where, root, protected if key != "baseline" else protected[1:])
+            if reason is None and key != "baseline":
+                reason = not_ours(where)
+            if reason:
+                raise ValueError(f"{path}: {key}={get(key)!r} ({where}) {reason}; expected "
+                                 + ("a report folder" if key == "baseline" else SCRATCH_EXPECTED))
+        if _inside(build, diff) or _inside(diff, build):
+            raise ValueError(f"{path}: build={get('build')!r} and diff={get('diff')!r}: expected two folders "
+                             "apart (clearing one would delete the other)")
+        return cls(baseline, build, diff, tuple(c.get("skip", [])), tol("figure_data"),
                    tol("table_cells"), int(get("max_listed")), os.path.abspath(conf_dir))
+
+
+# --------------------------------------------------------------------------
+# scratch folders: repro deletes only what it made
+#
+# `build` and `diff` are emptied on every check. A path typed by mistake
+# (`diff: results`, `build: .`) must not delete a teammate's results or the
+# checkout, so repro clears only folders that carry its marker, which it
+# writes when it creates them.
+
+MARKER = ".pipelines-repro"
+SCRATCH_EXPECTED = (f"a folder that repro creates itself (absent, or made by repro: it holds {MARKER}), "
+                    "outside report/, results/ and conf/, and neither the checkout nor a folder above it")
+
+
+def _inside(path: str, folder: str) -> bool:
+    """Whether `path` is `folder` or below it."""
+    path, folder = os.path.realpath(path), os.path.realpath(folder)
+    return path == folder or path.startswith(folder.rstrip(os.sep) + os.sep)
+
+
+def protected_folders(root: str, conf_dir: str) -> List[str]:
+    """Folders repro never writes into as scratch: the baseline, then results/ and every config tree."""
+    return [os.path.join(root, "report"), os.path.join(root, "results"), os.path.join(root, "conf"),
+            os.path.join(ROOT, "results"), os.path.join(ROOT, "conf"), os.path.abspath(conf_dir)]
+
+
+def misplaced(path: str, root: str, protected: List[str]) -> Optional[str]:
+    """Why `path` may not be a folder repro replaces, or None."""
+    for checkout in {root, ROOT}:
+        if _inside(checkout, path):
+            return "is the checkout or a folder above it"
+    for folder in protected:
+        if _inside(path, folder):
+            return f"is inside {folder}"
+    return None
+
+
+def not_ours(path: str) -> Optional[str]:
+    """Why an existing `path` is not a scratch folder of repro's, or None."""
+    if not os.path.lexists(path):
+        return None
+    if not os.path.isdir(path) or os.path.islink(path):
+        return "exists and is not a folder"
+    if not os.path.isfile(os.path.join(path, MARKER)):
+        return f"exists and was not made by repro (no {MARKER} in it; delete it yourself if it is scratch)"
+    return None
+
+
+def fresh_scratch(path: str, key: str) -> None:
+    """Empty a scratch folder repro made (or make it), marked as repro's; refuse any other folder."""
+    reason = not_ours(path)
+    if reason:
+        raise RuntimeError(f"conf/repro.yaml: {key}: {path} {reason}; refusing to delete it")
+    if os.path.exists(path):
+        shutil.rmtree(path)
+    os.makedirs(path)
+    with open(os.path.join(path, MARKER), "w") as fh:
+        fh.write("made by `python -m pipelines.repro`, which deletes and rewrites this folder\n")
 
 
 # --------------------------------------------------------------------------
@@ -114,8 +194,15 @@ def read_manifest(report_dir: str) -> Dict:
     path = os.path.join(report_dir, MANIFEST)
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no baseline manifest; create one with: python -m pipelines.repro accept")
-    with open(path) as fh:
-        return json.load(fh)
+    fix = f"restore it with `git checkout {os.path.relpath(path, ROOT)}`, or accept a new baseline"
+    try:
+        with open(path) as fh:
+            manifest = json.load(fh)
+    except (ValueError, UnicodeDecodeError) as exc:   # e.g. a truncated file
+        raise UnreadableFile(f"{path}: not valid JSON ({exc}); {fix}") from None
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("files"), dict):
+        raise UnreadableFile(f"{path}: expected a JSON object with a 'files' mapping of path to sha256; {fix}")
+    return manifest
 
 
 def write_manifest(report_dir: str, skip: Tuple[str, ...]) -> Dict:
@@ -153,10 +240,32 @@ def _number(text: str) -> Optional[float]:
         return None
 
 
+def read_csv(path: str, columns: Tuple[str, ...] = (), **kwargs) -> pd.DataFrame:
+    """A CSV of a report, or UnreadableFile naming it (a truncated or garbled file, missing columns)."""
+    try:
+        df = pd.read_csv(path, **kwargs)
+    except (ValueError, UnicodeDecodeError, OSError) as exc:   # pandas' ParserError and EmptyDataError too
+        raise UnreadableFile(f"{path}: not a readable CSV ({str(exc).strip()})") from None
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise UnreadableFile(f"{path}: columns {missing} are missing; expected {list(columns)}")
+    return df
+
+
+def read_image(path: str):
+    """A PNG's RGB pixels, or UnreadableFile naming it (a truncated or corrupt file)."""
+    import matplotlib.image as mpimg
+
+    try:
+        return mpimg.imread(path)[..., :3]
+    except (OSError, ValueError, SyntaxError) as exc:   # PIL: "image file is truncated", "not a PNG file"
+        raise UnreadableFile(f"{path}: not a readable PNG ({exc})") from None
+
+
 def compare_table(old_csv: str, new_csv: str, tol: Tuple[float, float]) -> List[str]:
     """One line per moved cell, named by its row (first column) and column."""
-    old = pd.read_csv(old_csv, dtype=str, keep_default_na=False)
-    new = pd.read_csv(new_csv, dtype=str, keep_default_na=False)
+    old = read_csv(old_csv, dtype=str, keep_default_na=False)
+    new = read_csv(new_csv, dtype=str, keep_default_na=False)
     if list(old.columns) != list(new.columns) or len(old) != len(new):
         return [f"shape changed: {len(old)} rows x {list(old.columns)} -> {len(new)} rows x {list(new.columns)}"]
     out = []
@@ -178,7 +287,8 @@ def compare_table(old_csv: str, new_csv: str, tol: Tuple[float, float]) -> List[
 def compare_figure_data(old_csv: str, new_csv: str, tol: Tuple[float, float]) -> List[str]:
     """One line per moved series: its panel, largest change and where."""
     key = ["panel", "panel_title", "series", "point"]
-    old, new = (pd.read_csv(p).fillna({"panel_title": "", "series": ""}) for p in (old_csv, new_csv))
+    old, new = (read_csv(p, columns=key + ["x", "y"]).fillna({"panel_title": "", "series": ""})
+                for p in (old_csv, new_csv))
     both = old.merge(new, on=key, how="outer", suffixes=("_old", "_new"), indicator=True)
     out = []
     for (panel, title, series), g in both.groupby(key[:3], sort=False):
@@ -203,11 +313,10 @@ def difference_image(old_png: str, new_png: str, out_png: str) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.image as mpimg
     import matplotlib.pyplot as plt
     import numpy as np
 
-    a, b = mpimg.imread(old_png)[..., :3], mpimg.imread(new_png)[..., :3]
+    a, b = read_image(old_png), read_image(new_png)
     panels = [("baseline (report/)", a), ("rebuild", b)]
     if a.shape == b.shape:
         changed = np.abs(a - b).max(axis=2) > 0
@@ -265,9 +374,15 @@ def artifact(rel: str) -> Tuple[str, Optional[str]]:
 
 def changed_lines(old_path: str, new_path: str) -> List[str]:
     """The -/+ lines of a text file's diff, without context."""
-    with open(old_path) as fa, open(new_path) as fb:
-        diff = difflib.unified_diff(fa.read().splitlines(), fb.read().splitlines(), n=0, lineterm="")
-        return [line for line in diff if line[:1] in "+-" and line[:3] not in ("+++", "---")]
+    texts = []
+    for path in (old_path, new_path):
+        try:
+            with open(path) as fh:
+                texts.append(fh.read().splitlines())
+        except UnicodeDecodeError as exc:
+            raise UnreadableFile(f"{path}: not UTF-8 text ({exc})") from None
+    diff = difflib.unified_diff(*texts, n=0, lineterm="")
+    return [line for line in diff if line[:1] in "+-" and line[:3] not in ("+++", "---")]
 
 
 def _data_moves(data: str, old_path: str, new_path: str, settings: Settings) -> List[str]:
@@ -293,18 +408,30 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optio
                 details.append(f"{rel}: {'not built' if rel not in new else 'not in the baseline'}")
                 data_moved = True
         if data in files and data in old and data in new:
-            moves = _data_moves(data, os.path.join(baseline_dir, data), os.path.join(new_dir, data), settings)
+            try:
+                moves = _data_moves(data, os.path.join(baseline_dir, data), os.path.join(new_dir, data), settings)
+            except UnreadableFile as exc:
+                moves = [f"cannot compare: {exc}"]
             details += moves or [f"bytes differ, every value of {data} within tolerance"]
             data_moved |= bool(moves)
         elif data is not None and data not in files:
             details.append(f"bytes differ, its data ({data}) are identical")
         if data is None and files[0] in old and files[0] in new:   # README.md: the tables' numbers, as text
-            lines = changed_lines(os.path.join(baseline_dir, files[0]), os.path.join(new_dir, files[0]))
-            details += [f"{len(lines)} changed line(s) (see the tables for the numbers)", *lines]
+            try:
+                lines = changed_lines(os.path.join(baseline_dir, files[0]), os.path.join(new_dir, files[0]))
+                details += [f"{len(lines)} changed line(s) (see the tables for the numbers)", *lines]
+            except UnreadableFile as exc:
+                details.append(f"cannot compare: {exc}")
+                data_moved = True
         for rel in files:
             if diff_dir and rel.endswith(".png") and rel in old and rel in new:
                 out = os.path.join(diff_dir, rel)
-                difference_image(os.path.join(baseline_dir, rel), os.path.join(new_dir, rel), out)
+                try:
+                    difference_image(os.path.join(baseline_dir, rel), os.path.join(new_dir, rel), out)
+                except UnreadableFile as exc:   # a damaged image moved, whatever its data say
+                    details.append(f"cannot compare: {exc}")
+                    data_moved = True
+                    continue
                 details.append(f"difference image: {os.path.relpath(out, ROOT) if out.startswith(ROOT) else out}")
         findings.append(Finding(name, files, details, fails=data_moved or same_environment))
     if not same_environment and any(f.fails for f in findings):
@@ -340,9 +467,7 @@ def summary(c: Comparison, max_listed: int, width: int = 160) -> str:
 
 def build(settings: Settings, cores: int, quiet: bool = False) -> str:
     """The whole workflow in the scratch folder from a clean results/; returns the new report folder."""
-    if os.path.exists(settings.build):
-        shutil.rmtree(settings.build)
-    os.makedirs(settings.build)
+    fresh_scratch(settings.build, "build")
     cmd = [sys.executable, "-m", "snakemake", "-s", os.path.join(ROOT, "Snakefile"), "-d", settings.build,
            "--cores", str(cores), "--config", f"conf={settings.conf_dir}"]
     run = subprocess.run(cmd, capture_output=quiet, text=True)
@@ -365,8 +490,7 @@ def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool 
             f"with `git checkout {os.path.relpath(settings.baseline, ROOT)}`, or accept it: "
             "python -m pipelines.repro accept")
     new_dir = build(settings, cores, quiet) if rebuild else last_build(settings)
-    if os.path.exists(settings.diff):
-        shutil.rmtree(settings.diff)
+    fresh_scratch(settings.diff, "diff")
     result = compare(settings.baseline, new_dir, settings, settings.diff)
     write_text(summary(result, max_listed=10 ** 6, width=10 ** 6) + "\n", os.path.join(settings.diff, "summary.txt"))
     return result

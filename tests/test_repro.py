@@ -133,6 +133,104 @@ def test_a_baseline_edited_after_it_was_accepted_is_refused_before_rebuilding(tm
         repro.check(settings(tmp_path))
 
 
+def test_a_truncated_manifest_is_reported_naming_it_without_a_traceback(tmp_path, baseline, capsys):
+    manifest = baseline / "manifest.json"
+    manifest.write_text(manifest.read_text()[:100])
+    conf = repro_conf(tmp_path)
+    assert repro.main(["check", "--no-rebuild", "--conf", str(conf)]) == 2
+    err = capsys.readouterr().err
+    assert f"repro: {manifest}: not valid JSON" in err and "Traceback" not in err, err
+
+
+def test_a_manifest_without_its_file_list_is_reported_naming_it(tmp_path, baseline):
+    (baseline / "manifest.json").write_text("{}")
+    with pytest.raises(repro.UnreadableFile, match=f"{baseline / 'manifest.json'}: expected a JSON object with"):
+        repro.read_manifest(str(baseline))
+
+
+@pytest.mark.parametrize("damage", [lambda b: b[: len(b) // 2], lambda b: b"not a png"], ids=["truncated", "garbage"])
+def test_a_corrupt_png_in_the_rebuild_fails_the_check_naming_the_file(tmp_path, baseline, damage):
+    tiny_report(tmp_path / "new", energy_end=0.12)
+    png = tmp_path / "new" / "figures" / "fig7_energy.png"
+    png.write_bytes(damage(png.read_bytes()))
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path), str(tmp_path / "diff"))
+    fig = next(f for f in result.findings if f.name == "figure fig7_energy")
+    assert fig.fails and not result.passed
+    assert any(d.startswith(f"cannot compare: {png}: not a readable PNG") for d in fig.details), fig.details
+
+
+def test_a_garbled_figure_data_file_in_the_rebuild_fails_the_check_naming_the_file(tmp_path, baseline):
+    tiny_report(tmp_path / "new", energy_end=0.12)
+    data = tmp_path / "new" / "figures" / "data" / "fig7_energy.csv"
+    data.write_text("panel,x\n0,1\n")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    fig = next(f for f in result.findings if f.name == "figure fig7_energy")
+    assert fig.fails
+    assert fig.details[0].startswith(f"cannot compare: {data}: columns ['panel_title', 'series', 'point', 'y'] "
+                                     "are missing"), fig.details
+
+
+# --------------------------------------------------------------------------
+# repro deletes only the scratch folders it made
+
+
+def repro_conf(tmp_path, **folders):
+    """A conf dir holding only repro.yaml, with the project's settings and `folders` replaced."""
+    conf = tmp_path / "conf"
+    conf.mkdir(exist_ok=True)
+    text = open(os.path.join(ROOT, "conf", "repro.yaml")).read()
+    text = text.replace("baseline: report ", f"baseline: {tmp_path / 'report'} ")
+    for key, value in {"build": str(tmp_path / "build"), "diff": str(tmp_path / "diff"), **folders}.items():
+        text = re.sub(rf"^{key}: \S+", f"{key}: {value}", text, flags=re.M)
+    (conf / "repro.yaml").write_text(text)
+    return conf
+
+
+@pytest.mark.parametrize("key", ["build", "diff"])
+@pytest.mark.parametrize("value, reason", [
+    (".", "is the checkout or a folder above it"),
+    ("..", "is the checkout or a folder above it"),
+    ("results", "is inside"),
+    ("report", "is inside"),
+    ("conf/study", "is inside"),
+    ("mine", "exists and was not made by repro (no .pipelines-repro in it"),
+])
+def test_a_scratch_folder_repro_did_not_make_is_refused_naming_the_key(tmp_path, key, value, reason):
+    checkout = tmp_path / "checkout"
+    for folder in ("results", "report", "conf/study", "mine"):
+        (checkout / folder).mkdir(parents=True)
+        (checkout / folder / "keep.txt").write_text("a teammate's file")
+    conf = repro_conf(tmp_path, **{key: value})
+    with pytest.raises(ValueError) as err:
+        repro.Settings.load(str(conf), root=str(checkout))
+    assert f"repro.yaml: {key}={value!r}" in str(err.value) and reason in str(err.value), str(err.value)
+    assert all((checkout / f / "keep.txt").exists() for f in ("results", "report", "conf/study", "mine"))
+
+
+def test_the_scratch_folders_are_made_and_marked_by_repro_then_reused(tmp_path):
+    s = repro.Settings.load(str(repro_conf(tmp_path)), root=str(tmp_path))
+    repro.fresh_scratch(s.diff, "diff")
+    assert os.listdir(s.diff) == [repro.MARKER]
+    (tmp_path / "diff" / "old.png").write_text("from the last check")
+    repro.Settings.load(str(repro_conf(tmp_path)), root=str(tmp_path))   # its own folder: accepted
+    repro.fresh_scratch(s.diff, "diff")
+    assert os.listdir(s.diff) == [repro.MARKER]
+
+
+def test_the_check_never_empties_a_folder_without_the_marker(tmp_path, baseline):
+    (tmp_path / "diff").mkdir()
+    (tmp_path / "diff" / "keep.txt").write_text("not repro's")
+    with pytest.raises(RuntimeError, match="diff: .* was not made by repro .*refusing to delete it"):
+        repro.check(settings(tmp_path), rebuild=False)
+    assert (tmp_path / "diff" / "keep.txt").exists()
+
+
+def test_build_and_diff_inside_one_another_are_refused(tmp_path):
+    conf = repro_conf(tmp_path, diff=str(tmp_path / "build" / "diff"))
+    with pytest.raises(ValueError, match="expected two folders apart"):
+        repro.Settings.load(str(conf), root=str(tmp_path))
+
+
 # --------------------------------------------------------------------------
 # the whole workflow, on a short version of the paper
 
