@@ -34,7 +34,8 @@ if not USE_CONDA and (not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os
              f"{ROOT}; run: pip install -c requirements.lock -e {ROOT}")
 
 from model.io import remove_stale_temporaries  # noqa: E402
-from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES, Plan, StudyError, figure_data_path  # noqa: E402
+from pipelines.plan import (  # noqa: E402
+    PAPER_TABLES, SCOPE_FIGURES, DamagedOutput, Plan, StudyError, figure_data_path, remove_damaged)
 from pipelines.provenance import model_digest  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).
@@ -43,6 +44,13 @@ try:
     PLAN = Plan.load(CONF)
 except StudyError as exc:
     sys.exit(f"Study error: {exc}")
+# A truncated output would be up to date for Snakemake and fail every run downstream:
+# removed here, before the DAG is built, its job runs again.
+try:
+    for path, why in remove_damaged(PLAN.results()):
+        print(f"removed a damaged output, its job reruns: {path} ({why})", file=sys.stderr)
+except DamagedOutput as exc:
+    sys.exit(f"Output error: {exc}")
 # Software for every rule: the pinned environment (used with --use-conda).
 ENV = os.path.join(ROOT, "pipelines", "envs", "pipeline.yaml")
 

@@ -7,14 +7,18 @@ import pandas as pd
 
 from model.io import write_parquet
 from pipelines import joblog, provenance
+from pipelines.plan import DAMAGED_FIX
 
 
 def summary_table(summary_paths: List[str], axes: Dict[str, Dict[str, Any]]) -> pd.DataFrame:
     """Rows in the study's point order; axis columns keep the type of the values as written."""
     by_point = {}
     for path in summary_paths:
-        with open(path) as fh:
-            s = json.load(fh)
+        try:
+            with open(path) as fh:
+                s = json.load(fh)
+        except ValueError as exc:   # damaged after this run's start (see plan.remove_damaged)
+            raise ValueError(f"{path}: not valid JSON ({exc}); {DAMAGED_FIX}") from None
         by_point[s["point"]] = s
     rows = []
     for point_id, values in axes.items():

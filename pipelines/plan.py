@@ -6,13 +6,15 @@ a bad study file stops the run before any job starts.
 
 from __future__ import annotations
 
+import json
 import os
 from dataclasses import dataclass
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional, Tuple
 
 from .studies import Study, StudyError, load, read_yaml
 
-__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem", "figure_data_path"]
+__all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem", "figure_data_path", "damage",
+           "remove_damaged", "DamagedOutput", "DAMAGED_FIX"]
 
 # The paper's seven scopes (Fig. 1 to 7) and the two extra views of the pack.
 SCOPE_FIGURES = (
@@ -31,6 +33,55 @@ def figure_data_path(figure_path: str) -> str:
 def by_stem(paths: List[str], prefix: str = "") -> Dict[str, str]:
     """Output files keyed by their name without folder, extension and prefix ("study_")."""
     return {os.path.splitext(os.path.basename(p))[0][len(prefix):]: p for p in paths}
+
+
+# --------------------------------------------------------------------------
+# damaged outputs
+#
+# Outputs are renamed into place whole (model/io.py), but a full disk, a copy
+# or a restore can still leave a truncated file. Snakemake judges a file by
+# its existence and age, so it would keep it, and every run would fail where
+# it is read. The Snakefile removes damaged outputs at parse time instead,
+# so their jobs run again.
+
+POINT_OUTPUTS = ("timeseries.parquet", "summary.json", "config.yaml")
+DAMAGED_FIX = "delete it and run snakemake again, which rebuilds it"
+
+
+class DamagedOutput(RuntimeError):
+    """A damaged output that could not be removed; the message names it and the fix."""
+
+
+def damage(path: str) -> Optional[str]:
+    """Why an output cannot be read, or None. Cheap: a Parquet footer, a JSON or YAML parse."""
+    import pyarrow.parquet as pq
+    import yaml
+
+    try:
+        if path.endswith(".parquet"):
+            pq.read_metadata(path)
+            return None
+        with open(path) as fh:
+            doc = json.load(fh) if path.endswith(".json") else yaml.safe_load(fh)
+    except (OSError, ValueError, yaml.YAMLError) as exc:   # ArrowInvalid and JSONDecodeError are ValueErrors
+        return str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    return None if isinstance(doc, dict) else f"expected a mapping, found {type(doc).__name__}"
+
+
+def remove_damaged(paths: List[str]) -> List[Tuple[str, str]]:
+    """Delete the existing outputs among `paths` that cannot be read; (path, why) of each."""
+    removed = []
+    for path in paths:
+        why = damage(path) if os.path.isfile(path) else None
+        if why is None:
+            continue
+        try:
+            os.remove(path)
+        except OSError as exc:
+            raise DamagedOutput(f"{path}: a damaged output ({why}) that cannot be removed ({exc.strerror}); "
+                             "delete it by hand and run snakemake again") from None
+        removed.append((path, why))
+    return removed
 
 
 def _read(path: str) -> Dict[str, Any]:
@@ -72,6 +123,14 @@ class Plan:
 
     def point_files(self, study: str, filename: str) -> List[str]:
         return [f"results/{study}/{p.id}/{filename}" for p in self.studies[study].points]
+
+    def results(self) -> List[str]:
+        """Every point output and study summary the plan builds (relative to the working directory)."""
+        out = []
+        for name in self.studies:
+            out += [f for filename in POINT_OUTPUTS for f in self.point_files(name, filename)]
+            out.append(f"results/{name}/summary.parquet")
+        return out
 
     @property
     def reference(self) -> str:

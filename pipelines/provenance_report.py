@@ -11,6 +11,7 @@ from typing import Dict, List
 
 from model.io import read_metadata, write_text
 from pipelines import provenance
+from pipelines.plan import DAMAGED_FIX
 
 HEADER = """\
 # Provenance
@@ -26,6 +27,14 @@ This is the one file of `report/` that the reproducibility check skips, and
 the one not committed: a commit id differs from build to build, while every
 table and figure must not.
 """
+
+
+def read_provenance(path: str) -> dict:
+    """The provenance of one Parquet output; a damaged file is named, with the fix."""
+    try:
+        return json.loads(read_metadata(path)[provenance.KEY])
+    except (OSError, ValueError, KeyError) as exc:   # pyarrow's ArrowInvalid is a ValueError
+        raise ValueError(f"{path}: no readable provenance ({exc}); {DAMAGED_FIX}") from None
 
 
 def _short(commit) -> str:
@@ -68,4 +77,4 @@ if __name__ == "__main__":
     sm = globals()["snakemake"]
     joblog.start(sm)
     paths = [*sm.input.timeseries, *sm.input.summaries]
-    write_text(build({p: json.loads(read_metadata(p)[provenance.KEY]) for p in paths}), sm.output[0])
+    write_text(build({p: read_provenance(p) for p in paths}), sm.output[0])

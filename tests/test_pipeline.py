@@ -13,8 +13,10 @@ import pandas as pd
 import pytest
 from conftest import ROOT
 
+import pyarrow.parquet as pq
+
 from model.io import read_metadata
-from pipelines import provenance, studies
+from pipelines import aggregate, plan, provenance, studies
 from pipelines.plan import PAPER_TABLES, SCOPE_FIGURES
 
 
@@ -134,3 +136,55 @@ def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_
                          env={**os.environ, "PYTHONPATH": str(other)})
     assert run.returncode != 0
     assert f"imports the project from {other}, not from {ROOT}" in run.stdout + run.stderr
+
+
+# --------------------------------------------------------------------------
+# damaged outputs
+
+
+@pytest.fixture
+def short_tiny(conf):
+    """conf/ with a one-point study in a 60 s reference scenario."""
+    scenario = conf / "scenario" / "reference.yaml"
+    scenario.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", scenario.read_text()))
+    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250\n")
+    return conf
+
+
+def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(tmp_path, short_tiny):
+    work = tmp_path / "work"
+    assert snakemake(work, "results/tiny/summary.parquet", conf=short_tiny).returncode == 0
+    point = work / "results" / "tiny" / "vehicle.mass_kg=250"
+    damaged = [point / "timeseries.parquet", point / "summary.json", work / "results" / "tiny" / "summary.parquet"]
+    for path in damaged:
+        path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])   # as a full disk or a cut copy leaves it
+
+    rerun = snakemake(work, "results/tiny/summary.parquet", conf=short_tiny)
+    assert rerun.returncode == 0, rerun.stderr
+    for path in damaged:
+        assert f"removed a damaged output, its job reruns: {path.relative_to(work)} (" in rerun.stderr, rerun.stderr
+    pq.read_metadata(point / "timeseries.parquet")
+    assert json.loads((point / "summary.json").read_text())["point"] == "vehicle.mass_kg=250"
+    assert list(pd.read_parquet(work / "results" / "tiny" / "summary.parquet")["vehicle.mass_kg"]) == [250]
+
+
+def test_a_damaged_output_that_cannot_be_removed_stops_the_run_naming_it_and_the_fix(tmp_path, monkeypatch):
+    summary = tmp_path / "summary.json"
+    summary.write_text('{"point": "vehicle.mass_kg=2')
+
+    def refuse(path):
+        raise PermissionError(13, "Permission denied", path)
+
+    monkeypatch.setattr(os, "remove", refuse)
+    with pytest.raises(plan.DamagedOutput) as err:
+        plan.remove_damaged([str(summary)])
+    assert str(err.value).startswith(f"{summary}: a damaged output (")
+    assert "cannot be removed (Permission denied); delete it by hand and run snakemake again" in str(err.value)
+
+
+def test_a_point_summary_damaged_during_a_run_is_named_with_the_fix_where_it_is_read(tmp_path):
+    summary = tmp_path / "summary.json"
+    summary.write_text('{"point": "vehicle.mass_kg=2')
+    with pytest.raises(ValueError, match=re.escape(f"{summary}: not valid JSON (") + ".*"
+                       + "delete it and run snakemake again, which rebuilds it"):
+        aggregate.summary_table([str(summary)], {"vehicle.mass_kg=250": {"vehicle.mass_kg": 250}})
