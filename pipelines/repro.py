@@ -88,7 +88,8 @@ class Settings:
         baseline, build, diff = folder("baseline"), folder("build"), folder("diff")
         protected = protected_folders(root, conf_dir)
         for key, where in (("baseline", baseline), ("build", build), ("diff", diff)):
-            reason = misplaced(where, root, protected if key != "baseline" else protected[1:])
+            # accept replaces the baseline: it alone may be report/
+            reason = misplaced(where, root, protected[2:] if key == "baseline" else [baseline, *protected])
             if reason is None and key != "baseline":
                 reason = not_ours(where)
             if reason:
@@ -121,9 +122,9 @@ def _inside(path: str, folder: str) -> bool:
 
 
 def protected_folders(root: str, conf_dir: str) -> List[str]:
-    """Folders repro never writes into as scratch: the baseline, then results/ and every config tree."""
-    return [os.path.join(root, "report"), os.path.join(root, "results"), os.path.join(root, "conf"),
-            os.path.join(ROOT, "results"), os.path.join(ROOT, "conf"), os.path.abspath(conf_dir)]
+    """Folders repro never uses as scratch: first report/ (which `accept` replaces), then results/ and conf/."""
+    return [os.path.join(r, "report") for r in (root, ROOT)] + [
+        os.path.join(r, d) for r in (root, ROOT) for d in ("results", "conf")] + [os.path.abspath(conf_dir)]
 
 
 def misplaced(path: str, root: str, protected: List[str]) -> Optional[str]:

@@ -23,6 +23,7 @@ characters, and ids fit a file name (255 bytes).
 
 from __future__ import annotations
 
+import collections
 import itertools
 import os
 import re
@@ -123,7 +124,7 @@ def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
 
 
 def _repeated(texts: List[str]) -> List[str]:
-    return sorted({t for t in texts if texts.count(t) > 1})
+    return sorted(t for t, n in collections.Counter(texts).items() if n > 1)
 
 
 def check_key(path: str, key: str) -> None:
