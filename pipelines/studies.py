@@ -16,11 +16,14 @@ job, and every error names the study file and the key.
 
 A point's id is ``key=value`` per axis, joined by ``,`` (Hydra's own
 override_dirname style), so ``results/gear_ratio/motor.gear_ratio=6/``
-reads as what it ran.
+reads as what it ran. An id is a folder name and a Snakemake wildcard, so
+values are literal (no ``${...}`` interpolation), made of a safe set of
+characters, and ids fit a file name (255 bytes).
 """
 
 from __future__ import annotations
 
+import collections
 import itertools
 import os
 import re
@@ -35,8 +38,22 @@ from pipelines import ROOT
 STUDY_KEYS = ("description", "scenario", "mode", "axes")
 MODES = ("product", "zip")
 BASE_POINT = "base"  # the id of the one point of a study without axes
+# A study file is a few lines; a bigger one is a mistake or an attack on the parser.
+MAX_STUDY_BYTES = 64 * 1024
 _NAME = re.compile(r"^[A-Za-z0-9_-]+$")
-_FORBIDDEN_IN_VALUE = ("/", ",", "=")
+# An axis key: names joined by '.', as in vehicle.mass_kg or a nested group battery.cell.
+_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
+# A value goes into a point id, i.e. a folder name and a Snakemake wildcard: braces
+# would be read as wildcards, '/' as a folder, ',' and '=' would make the id ambiguous,
+# a NUL byte cannot be in a path. Numbers, booleans and file names of conf/ fit this set.
+_SAFE_VALUE = re.compile(r"^[A-Za-z0-9._+-]+$")
+SAFE_VALUE_CHARS = "ASCII letters, digits, '.', '_', '+' and '-'"
+# One path component (file or folder name) on Linux and macOS file systems.
+NAME_MAX = 255
+# The longest names made of a point id and a study name (pipelines/*.smk):
+# results/logs/simulate_point/<study>/<point>.log and report/figures/study_<study>.png.
+POINT_NAME_EXTRA = len(".log")
+STUDY_NAME_EXTRA = len("study_.png")
 
 
 class StudyError(ValueError):
@@ -78,6 +95,7 @@ def format_value(value: Any) -> str:
 def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
     """The values of one axis, from Hydra sweep text, a single value or a YAML list."""
     from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.core.override_parser.types import QuotedString
 
     where = f"{path}: axes.{key}"
     if raw is None or (isinstance(raw, (str, list)) and len(raw) == 0):
@@ -94,22 +112,62 @@ def parse_axis(path: str, key: str, raw: Any) -> List[Any]:
         if override.is_sweep_override():
             if not override.is_discrete_sweep():
                 raise StudyError(f"{where}={raw!r}: expected discrete values (a,b,c / range / choice), not an interval")
-            values = list(override.sweep_iterator())
+            # A quoted element of a sweep ('a b', '7') comes back as a QuotedString, not its text.
+            values = [v.text if isinstance(v, QuotedString) else v for v in override.sweep_iterator()]
         else:
             values = [override.value()]
     if not values:
         raise StudyError(f"{where}={raw!r}: the axis has no values")
     for v in values:
-        if isinstance(v, (dict, list)):
-            raise StudyError(f"{where}: value {v!r} is a {type(v).__name__}; expected a scalar per point")
-        text = format_value(v)
-        if any(ch in text for ch in _FORBIDDEN_IN_VALUE):
-            raise StudyError(f"{where}: value {v!r} contains one of {_FORBIDDEN_IN_VALUE}; a point id cannot")
-    texts = [format_value(v) for v in values]
-    dupes = sorted({t for t in texts if texts.count(t) > 1})
-    if dupes:
-        raise StudyError(f"{where}: repeated value(s) {dupes}")
+        check_value(where, v)
     return values
+
+
+def _repeated(texts: List[str]) -> List[str]:
+    return sorted(t for t, n in collections.Counter(texts).items() if n > 1)
+
+
+def check_key(path: str, key: str) -> None:
+    """An axis key names a config key or group with dots; a '/' would make its point id a nested folder."""
+    if "/" in key:
+        raise StudyError(f"{path}: axes.{key}: '/' in an axis key; expected a nested group written with dots, "
+                         f"{key.replace('/', '.')!r}")
+    if not _KEY.match(key):
+        raise StudyError(f"{path}: axes.{key}: not a config key; expected names of letters, digits and '_' "
+                         "joined by '.' (e.g. vehicle.mass_kg, or a group: motor, battery.cell)")
+
+
+def check_value(where: str, value: Any) -> None:
+    """One value of an axis: a literal scalar whose text can be part of a point id."""
+    if isinstance(value, (dict, list)):
+        raise StudyError(f"{where}: value {value!r} is a {type(value).__name__}; expected a scalar per point")
+    text = format_value(value)
+    if "${" in text:
+        raise StudyError(
+            f"{where}: value {text!r} is an interpolation; expected a literal value (a resolver such as "
+            "oc.env or now would make a result depend on the machine or the hour, not on conf/)"
+        )
+    if not _SAFE_VALUE.match(text):
+        bad = sorted({ch for ch in text if not _SAFE_VALUE.match(ch)}) or ["nothing (empty)"]
+        raise StudyError(
+            f"{where}: value {text!r} has {', '.join(map(repr, bad))}; a value is part of the point's folder "
+            f"name, so expected only {SAFE_VALUE_CHARS}"
+        )
+
+
+def check_names(study: str, path: str, points: List["Point"]) -> None:
+    """Every file name made of the study's name and its point ids fits NAME_MAX bytes."""
+    if len(study.encode()) + STUDY_NAME_EXTRA > NAME_MAX:
+        raise StudyError(f"{path}: the study name is {len(study.encode())} bytes; expected at most "
+                         f"{NAME_MAX - STUDY_NAME_EXTRA} (report/figures/study_<name>.png is a file name)")
+    for p in points:
+        size = len(p.id.encode())
+        if size + POINT_NAME_EXTRA > NAME_MAX:
+            raise StudyError(
+                f"{path}: point {p.id[:60]}... has an id of {size} bytes; expected at most "
+                f"{NAME_MAX - POINT_NAME_EXTRA} (it names the point's folder and log file): "
+                "use shorter values or fewer axes"
+            )
 
 
 def expand(axes: Dict[str, List[Any]], mode: str, path: str = "<study>") -> List[Point]:
@@ -123,11 +181,20 @@ def expand(axes: Dict[str, List[Any]], mode: str, path: str = "<study>") -> List
             raise StudyError(f"{path}: mode: zip needs axes of equal length, got {lengths}")
         combos = list(zip(*axes.values()))
     else:
+        # A grid with a value twice would run its row twice; in zip mode a value may repeat in other pairs.
+        for key, values in axes.items():
+            dupes = _repeated([format_value(v) for v in values])
+            if dupes:
+                raise StudyError(f"{path}: axes.{key}: repeated value(s) {dupes}; expected each value once")
         combos = list(itertools.product(*axes.values()))
-    return [
+    points = [
         Point(id=",".join(f"{k}={format_value(v)}" for k, v in zip(keys, combo)), values=dict(zip(keys, combo)))
         for combo in combos
     ]
+    dupes = _repeated([p.id for p in points])
+    if dupes:
+        raise StudyError(f"{path}: mode: zip: repeated pair(s) {dupes}; expected each point once")
+    return points
 
 
 # --------------------------------------------------------------------------
@@ -143,11 +210,37 @@ def read_yaml(path: str) -> Any:
         raise StudyError(f"{path}: not valid YAML ({exc})") from None
 
 
+class _NoAliasLoader(yaml.SafeLoader):
+    """YAML without aliases: ten nested aliases of ten items expand a few lines into 10^10 values."""
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise StudyError(f"line {event.start_mark.line + 1}: alias *{event.anchor}; expected no YAML "
+                             "aliases in a study file (write the values out)")
+        return super().compose_node(parent, index)
+
+
+def read_study_yaml(path: str, shown: str) -> Any:
+    """A study file: at most MAX_STUDY_BYTES, no aliases; errors name it as `shown`."""
+    size = os.path.getsize(path)
+    if size > MAX_STUDY_BYTES:
+        raise StudyError(f"{shown}: {size} bytes; expected a study file of at most {MAX_STUDY_BYTES // 1024} KiB")
+    try:
+        with open(path) as fh:
+            return yaml.load(fh, Loader=_NoAliasLoader)
+    except yaml.YAMLError as exc:
+        raise StudyError(f"{shown}: not valid YAML ({exc})") from None
+    except StudyError as exc:
+        raise StudyError(f"{shown}: {exc}") from None
+
+
 def read_study(path: str, conf_dir: str) -> Study:
     """Parse and check the shape of one study file (not yet its values against the model)."""
     name = os.path.splitext(os.path.basename(path))[0]
-    doc = read_yaml(path)
-    path = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
+    shown = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
+    doc = read_study_yaml(path, shown)
+    path = shown
     if not _NAME.match(name):
         raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
     if not isinstance(doc, dict):
@@ -165,15 +258,24 @@ def read_study(path: str, conf_dir: str) -> Study:
     axes_raw = doc.get("axes") or {}
     if not isinstance(axes_raw, dict):
         raise StudyError(f"{path}: axes={axes_raw!r}; expected a mapping of config key to values")
+    description = doc.get("description") or name
+    if not isinstance(description, str):
+        raise StudyError(f"{path}: description is a {type(description).__name__}; expected text")
+    if "${" in description:
+        raise StudyError(f"{path}: description={description[:80]!r}: expected literal text (no ${{...}} interpolation)")
+    for key in axes_raw:
+        check_key(path, str(key))
     axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
+    points = expand(axes, mode, path)
+    check_names(name, path, points)
     return Study(
         name=name,
         path=path,
-        description=str(doc.get("description") or name),
+        description=description,
         scenario=scenario,
         mode=mode,
         axes=axes,
-        points=tuple(expand(axes, mode, path)),
+        points=tuple(points),
     )
 
 
@@ -238,6 +340,7 @@ class Resolver:
         except ConfigError as exc:
             keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
             raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
+        check_cycle_file(study, point, cfg)
         return cfg
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
@@ -263,6 +366,20 @@ class Resolver:
 
     def yaml(self, study: Study, point: Point) -> str:
         return OmegaConf.to_yaml(self.config(study, point), resolve=True)
+
+
+def check_cycle_file(study: Study, point: Point, cfg) -> None:
+    """A point's cycle file exists, found as the job will find it (model/cycle.py), not when its job runs."""
+    from model.cycle import _resolve
+
+    source, path = cfg.cycle.source, cfg.cycle.path
+    if source not in ("csv", "mat") or os.path.exists(_resolve(path)):
+        return
+    key = "axes.cycle.path" if "cycle.path" in point.values else "cycle.path"
+    raise StudyError(
+        f"{study.path}: point {point.id}: {key}={path!r} (cycle.source={source}): no such file; expected a "
+        f"path that is absolute, relative to the working directory ({os.getcwd()}) or to the project root ({ROOT})"
+    )
 
 
 def load(conf_dir: str) -> Tuple[Dict[str, Study], Dict[str, Dict[str, str]]]:

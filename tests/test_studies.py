@@ -32,6 +32,16 @@ def load(conf):
     return studies.load(str(conf))
 
 
+def refused(conf, text):
+    """The message of the StudyError that a study file "bad.yaml" with this text gives."""
+    write_study(conf, "bad", text)
+    with pytest.raises(StudyError) as err:
+        load(conf)
+    message = str(err.value)
+    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
+    return message
+
+
 def test_product_mode_spans_the_grid_in_axis_order(conf):
     write_study(conf, "grid", """
         axes:
@@ -61,6 +71,23 @@ def test_zip_mode_pairs_values_side_by_side(conf):
     ]
 
 
+def test_zip_mode_accepts_distinct_pairs_that_repeat_one_axis_value(conf):
+    write_study(conf, "pairs", """
+        mode: zip
+        axes:
+          motor.gear_ratio: 6, 6
+          vehicle.mass_kg: 240, 300
+    """)
+    s, _ = load(conf)
+    assert [p.id for p in s["pairs"].points] == ["motor.gear_ratio=6,vehicle.mass_kg=240",
+                                                 "motor.gear_ratio=6,vehicle.mass_kg=300"]
+
+
+def test_zip_mode_refuses_a_repeated_pair(conf):
+    message = refused(conf, "mode: zip\naxes:\n  motor.gear_ratio: 6, 6\n  vehicle.mass_kg: 240, 240\n")
+    assert "mode: zip: repeated pair(s) ['motor.gear_ratio=6,vehicle.mass_kg=240']" in message, message
+
+
 def test_point_ids_are_the_same_on_every_load(conf):
     write_study(conf, "grid", """
         axes:
@@ -84,6 +111,12 @@ def test_int_and_float_values_keep_their_type(conf):
     assert [type(v) for v in values] == [int, float, float]
     assert [p.id for p in s["types"].points] == [
         "motor.gear_ratio=6", "motor.gear_ratio=6.5", "motor.gear_ratio=7.0"]
+
+
+def test_a_quoted_value_in_a_sweep_is_its_text(conf):
+    write_study(conf, "quoted", "axes:\n  motor: pmsm_8p4kw_losses, 'pmsm_8p4kw'\n")
+    s, _ = load(conf)
+    assert [p.values["motor"] for p in s["quoted"].points] == ["pmsm_8p4kw_losses", "pmsm_8p4kw"]
 
 
 def test_a_study_without_axes_is_one_base_point(conf):
@@ -110,6 +143,19 @@ def test_a_group_axis_chooses_a_config_file(conf):
     assert loss_models == ["constant", "rated_point"]
 
 
+def test_a_nested_group_axis_is_written_with_dots(conf):
+    write_study(conf, "cells", "axes:\n  battery.cell: simscape_default\n")
+    s, configs = load(conf)
+    assert [p.id for p in s["cells"].points] == ["battery.cell=simscape_default"]
+    assert OmegaConf.create(configs["cells"]["battery.cell=simscape_default"]).battery.cell.capacity_ah == 5.0
+
+
+def test_a_slash_in_an_axis_key_is_refused_naming_the_key_with_dots(conf):
+    message = refused(conf, "axes:\n  battery/cell: simscape_default\n")
+    assert "axes.battery/cell: '/' in an axis key; expected a nested group written with dots, 'battery.cell'" \
+        in message, message
+
+
 def test_scenario_sets_the_run_definition(conf):
     write_study(conf, "endurance", "scenario: endurance_4h\naxes: {}\n")
     _, configs = load(conf)
@@ -129,6 +175,8 @@ def test_a_scenario_axis_runs_each_point_in_its_scenario(conf):
     [
         ("descripton: typo\naxes: {}\n", "unknown key 'descripton'"),
         ("axes:\n  vehicle.mass: 240, 300\n", "axes.vehicle.mass: not a config key"),
+        ("axes:\n  +vehicle.extra: 1, 2\n", "axes.+vehicle.extra: not a config key"),
+        ("axes:\n  vehicle.extra: 1, 2\n", "axes.vehicle.extra: not a config key"),
         ("axes:\n  vehicle.mass_kg: ''\n", "axes.vehicle.mass_kg: the axis has no values"),
         ("axes:\n  vehicle.mass_kg: []\n", "axes.vehicle.mass_kg: the axis has no values"),
         ("axes:\n  vehicle.mass_kg:\n", "axes.vehicle.mass_kg: the axis has no values"),
@@ -151,6 +199,72 @@ def test_a_bad_study_file_is_refused_naming_the_file_and_key(conf, text, expecte
     message = str(err.value)
     assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
     assert expected in message, message
+
+
+@pytest.mark.parametrize("value", ['"a{x}"', '"a\\0b"', '"a b"', '"x/y"', '""'])
+def test_a_value_that_cannot_be_part_of_a_folder_name_is_refused_naming_the_allowed_characters(conf, value):
+    message = refused(conf, f"axes:\n  scenario.name: [{value}]\n")
+    assert "axes.scenario.name: value" in message, message
+    assert f"expected only {studies.SAFE_VALUE_CHARS}" in message, message
+
+
+def test_a_point_id_longer_than_a_file_name_is_refused_naming_the_limit(conf):
+    message = refused(conf, "axes:\n  scenario.name: " + "a" * 300 + "\n")
+    assert "has an id of 314 bytes; expected at most 251" in message, message
+
+
+@pytest.mark.parametrize("value", ["'${oc.env:HOME}'", "'${now:%S}'", "['${oc.env:HOME}']", "a, '${now:%S}'"])
+def test_an_interpolation_in_a_study_value_is_refused(conf, value):
+    message = refused(conf, f"axes:\n  scenario.name: {value}\n")
+    assert "axes.scenario.name: value '${" in message and "is an interpolation; expected a literal value" in message
+
+
+def test_an_interpolation_in_the_description_is_refused(conf):
+    message = refused(conf, "description: 'run at ${now:%H}'\naxes: {}\n")
+    assert "description='run at ${now:%H}': expected literal text" in message, message
+
+
+def test_a_study_file_above_the_size_limit_is_refused(conf):
+    message = refused(conf, "description: " + "x" * (64 * 1024) + "\naxes: {}\n")
+    assert "bytes; expected a study file of at most 64 KiB" in message, message
+
+
+def test_yaml_aliases_in_a_study_file_are_refused_before_they_expand(conf):
+    bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+        f"a{i}: &a{i} [*a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}, *a{i - 1}]\n"
+        for i in range(1, 9))
+    message = refused(conf, f"description: {{{bomb.replace(chr(10), ', ')}}}\naxes: {{}}\n")
+    assert "line 1: alias *a0; expected no YAML aliases in a study file" in message, message
+
+
+def test_a_syntax_error_names_the_study_file_as_in_conf(conf):
+    message = refused(conf, "axes: [\n")
+    assert "not valid YAML" in message, message
+
+
+def test_a_missing_cycle_file_is_refused_naming_the_point_and_key(conf):
+    message = refused(conf, "axes:\n  cycle.source: csv\n  cycle.path: nope.csv\n")
+    assert "point cycle.source=csv,cycle.path=nope.csv: axes.cycle.path='nope.csv' (cycle.source=csv): " \
+        "no such file; expected a path that is absolute, relative to the working directory" in message, message
+
+
+def test_a_missing_cycle_file_set_by_the_scenario_is_refused(conf):
+    scenario = conf / "scenario" / "reference.yaml"
+    scenario.write_text(scenario.read_text() + "cycle:\n  source: mat\n  path: data/nope.mat\n")
+    message = refused(conf, "scenario: reference\naxes: {}\n")
+    assert "point base: cycle.path='data/nope.mat' (cycle.source=mat): no such file" in message, message
+
+
+def test_a_cycle_file_is_found_relative_to_the_working_directory_or_the_project_root(conf, tmp_path,
+                                                                                     monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "my_cycle.csv").write_text("time_s,speed_kmh\n0,0\n10,20\n")
+    write_study(conf, "here", "axes:\n  cycle.source: csv\n  cycle.path: my_cycle.csv\n")
+    scenario = conf / "scenario" / "reference.yaml"   # any file of the checkout, by its path from the root
+    scenario.write_text(scenario.read_text() + "cycle:\n  source: csv\n  path: conf/cycle/atv_competition.yaml\n")
+    write_study(conf, "in_checkout", "scenario: reference\naxes: {}\n")
+    s, _ = load(conf)
+    assert len(s["here"].points) == len(s["in_checkout"].points) == 1
 
 
 def test_the_projects_studies_reproduce_the_papers_sweeps():
