@@ -62,7 +62,6 @@ class StepCoefficients(NamedTuple):
     r0: np.ndarray          # (G, P) Ohm
     r1: np.ndarray          # (G, P) Ohm
     a: np.ndarray           # (G, P) exp(-dt/tau)
-    tau: np.ndarray         # (G, P) s
     ocv: np.ndarray         # (G, P) V
     i: np.ndarray           # (G, P) A, cell current of the step (written by advance)
     e_group: np.ndarray     # (G,) V
@@ -134,7 +133,7 @@ def initial_state(c: BatteryConfig, p: PackParams) -> PackState:
 
 def work_arrays(p: PackParams) -> StepCoefficients:
     shape = p.capacity.shape
-    cells = [np.zeros(shape) for _ in range(8)]
+    cells = [np.zeros(shape) for _ in range(7)]
     groups = [np.zeros(shape[0]) for _ in range(6)]
     return StepCoefficients(*cells, *groups)
 
@@ -216,14 +215,13 @@ def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
     w.r0[g, j] = r0
     w.r1[g, j] = r1
     w.a[g, j] = a
-    w.tau[g, j] = tau
     w.ocv[g, j] = ocv
     return e, inv_r
 
 
 @cell_kernel
 def thevenin(state, p, dt, w):
-    """Fill w with each cell's and group's equivalent for the first step.
+    """Fill w with each cell's and group's equivalent (and each group's SOC) for the first step.
 
     Returns (E_pack, r_pack, pack SOC). Later steps get theirs from advance().
     """
@@ -235,12 +233,15 @@ def thevenin(state, p, dt, w):
     for g in range(n_g):
         conductance = 0.0
         current_sum = 0.0
+        qs_g = 0.0
         for j in range(n_p):
             s = soc_a[g, j]
             e, inv_r = _equivalent(s, vrc_a[g, j], r_scale[g, j], p.soc_bp, p.lines, dt, w, g, j)
             conductance += inv_r
             current_sum += e * inv_r
-            qs += s * capacity[g, j]
+            qs_g += s * capacity[g, j]
+        qs += qs_g
+        w.soc_group[g] = qs_g / p.group_capacity[g]  # advance() carries it on from the group current
         w.r_group[g] = 1.0 / conductance
         w.e_group[g] = current_sum / conductance
         e_pack += w.e_group[g]
@@ -274,13 +275,14 @@ def current_limits(state, p, dt, w, e_pack, r_pack, regen_allowed):
     i_min = -1e12 if regen_allowed else 0.0
     n_g, n_p = state.soc.shape
     for g in range(n_g):
+        # compared as products (r_g > 0): a division only where a bound tightens
         eg = w.e_group[g]
         rg = w.r_group[g]
-        iv = (eg - p.v_min) / rg
-        if iv < i_max:
-            i_max = iv
+        if eg - p.v_min < i_max * rg:
+            i_max = (eg - p.v_min) / rg
             why = LIMIT_VOLTAGE
-        i_min = max(i_min, (eg - p.v_max) / rg)
+        if eg - p.v_max > i_min * rg:
+            i_min = (eg - p.v_max) / rg
     for g in range(n_g):
         if w.soc_low[g] > p.soc_min + p.soc_guard and w.soc_high[g] < 1.0 - p.soc_guard:
             continue
@@ -315,77 +317,78 @@ def at_rest(state, p, w):
 
 
 @cell_kernel
-def advance(state, p, dt, w, current, losses):
+def advance(state, p, dt, w, current, losses, track_cells):
     """Apply pack current for one step, then prepare every cell's equivalent for the next.
 
     Returns (terminal voltage of this step, E_pack, r_pack, pack SOC for the
-    next step). Cell currents, group voltages and group SOC of the step are
-    left in w. losses[0..3] accumulate (J): cell ohmic R0 i^2, RC
-    dissipation int v_rc^2/R1, change of RC stored energy (1/2) C v_rc^2,
-    chemical energy released sum(OCV i) dt.
+    next step). Group voltages and group SOC of the step are left in w, and
+    with track_cells each cell's current and its charge throughput (what only
+    the record of every cell needs). losses[0..2] accumulate (J): cell ohmic R0 i^2, the
+    polarisation (what the RC branches take: their dissipation plus the
+    change of their stored energy), and the chemical energy released,
+    sum(OCV i) dt.
 
-    Advancing and preparing in one pass reads each cell's state once.
+    Advancing and preparing in one pass reads each cell's state once. Only
+    what needs each cell stays in the cell loop: the polarisation is what the
+    cells release less what reaches their groups' terminals and less R0 i^2,
+    which the exact RC step makes equal to int v_rc i dt; a group's SOC
+    follows from its current alone, since its cells' currents add up to it.
     """
-    soc_a, vrc_a, thr_a, capacity = state.soc, state.v_rc, state.throughput, p.capacity
-    e_a, inv_r_a, r0_a, r1_a, a_a, tau_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.tau, w.ocv, w.i
+    soc_a, vrc_a, thr_a = state.soc, state.v_rc, state.throughput
+    e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
     inv_cap, r_scale, soc_bp, lines = p.inv_capacity, p.r_scale, p.soc_bp, p.lines
     e_g, r_g, v_g = w.e_group, w.r_group, w.v_group
     n_g, n_p = soc_a.shape
-    v_pack = -current * p.r_wire
+    v_cells = 0.0
     e_next = 0.0
     r_next = p.r_wire
     qs_all = 0.0
     ohmic = 0.0
-    rc = 0.0
-    stored = 0.0
     chem = 0.0
     for g in range(n_g):
         vg = e_g[g] - r_g[g] * current
         v_g[g] = vg
-        v_pack += vg
-        qs = 0.0
+        v_cells += vg
         lo = 1e9
         hi = -1e9
         conductance = 0.0
         current_sum = 0.0
         for j in range(n_p):
             i = (e_a[g, j] - vg) * inv_r_a[g, j]
-            i_a[g, j] = i
-            a = a_a[g, j]
-            tau = tau_a[g, j]
-            r1 = r1_a[g, j]
-            inv_r1 = 1.0 / r1
-            v0 = vrc_a[g, j]
-            v_inf = r1 * i
-            d = v0 - v_inf
-            v1 = v_inf + d * a                                   # Eq. (9), exact for constant i
-            # int_0^dt v_rc^2 dt for the exponential approach to v_inf
-            sq = v_inf * v_inf * dt + 2.0 * v_inf * d * tau * (1.0 - a) + d * d * 0.5 * tau * (1.0 - a * a)
-            ohmic += r0_a[g, j] * i * i * dt
-            rc += sq * inv_r1
-            stored += 0.5 * tau * inv_r1 * (v1 * v1 - v0 * v0)
-            chem += ocv_a[g, j] * i * dt
+            v_inf = r1_a[g, j] * i
+            v1 = v_inf + (vrc_a[g, j] - v_inf) * a_a[g, j]      # Eq. (9), exact for constant i
+            ohmic += r0_a[g, j] * i * i
+            chem += ocv_a[g, j] * i
             vrc_a[g, j] = v1
-            cap = capacity[g, j]
             s = soc_a[g, j] - i * dt * inv_cap[g, j]            # Eq. (11)
             soc_a[g, j] = s
-            thr_a[g, j] += abs(i) * dt
-            qs += s * cap
+            if track_cells:
+                i_a[g, j] = i
+                thr_a[g, j] += abs(i) * dt
             lo = min(lo, s)
             hi = max(hi, s)
             e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
             conductance += inv_r
             current_sum += e * inv_r
-        w.soc_group[g] = qs / p.group_capacity[g]
+        soc_g = w.soc_group[g] - current * dt / p.group_capacity[g]
+        w.soc_group[g] = soc_g
         w.soc_low[g] = lo
         w.soc_high[g] = hi
         r_g[g] = 1.0 / conductance
         e_g[g] = current_sum / conductance
         e_next += e_g[g]
         r_next += r_g[g]
-        qs_all += qs
-    losses[0] += ohmic
-    losses[1] += rc
-    losses[2] += stored
-    losses[3] += chem
-    return v_pack, e_next, r_next, qs_all / p.group_capacity.sum()
+        qs_all += soc_g * p.group_capacity[g]
+    losses[0] += ohmic * dt
+    losses[1] += (chem - current * v_cells - ohmic) * dt
+    losses[2] += chem * dt
+    return v_cells - current * p.r_wire, e_next, r_next, qs_all / p.group_capacity.sum()
+
+
+def rc_stored_j(state: PackState, p: PackParams) -> float:
+    """Energy held in the RC branches: the sum over cells of (1/2) (tau1 / R1) v_rc^2 at their SOC (J)."""
+    soc = state.soc
+    k = np.sum(soc[..., None] > p.soc_bp[1:-1], axis=-1)   # table segment, as _equivalent finds it
+    r1 = p.r_scale * (p.lines[4, k] + p.lines[5, k] * soc)
+    tau = p.lines[6, k] + p.lines[7, k] * soc
+    return float(np.sum(0.5 * tau / r1 * state.v_rc**2))

@@ -33,7 +33,7 @@ import numpy as np
 from . import battery, cycle, driver, motor, vehicle
 from .battery import LIMIT_NONE, LIMIT_POWER, LIMIT_REGEN
 from .config import Config, to_config
-from .jit import kernel
+from .jit import inline_kernel, kernel
 
 # Recorded signals, one row each of the signal matrix.
 SIGNALS = (
@@ -48,55 +48,65 @@ SIGNALS = (
 # Energy accumulators (J, C or s), the terms of the energy balance.
 ACCUMULATORS = (
     "terminal_j", "traction_j", "regen_j", "charge_c", "aero_j", "rolling_j", "grade_j", "brake_j",
-    "gear_loss_j", "motor_loss_j", "wiring_loss_j", "cell_ohmic_loss_j", "cell_rc_loss_j",
-    "cell_rc_stored_j", "chemical_flow_j", "shaft_j", "wheel_j", "derated_s", "regen_limited_s",
+    "gear_loss_j", "motor_loss_j", "wiring_loss_j", "cell_ohmic_loss_j", "cell_polarisation_j",
+    "chemical_flow_j", "shaft_j", "wheel_j", "derated_s", "regen_limited_s",
 )
 (A_TERM, A_TRAC, A_REGEN, A_Q, A_AERO, A_ROLL, A_GRADE, A_BRAKE, A_GEAR, A_MOTOR, A_WIRE,
- A_CELL, A_RC, A_RCSTORED, A_CHEM, A_SHAFT, A_WHEEL, A_DERATED, A_REGENLIM) = range(len(ACCUMULATORS))
-A_BATTERY = A_CELL  # advance() books its four terms from here on
+ A_CELL, A_POL, A_CHEM, A_SHAFT, A_WHEEL, A_DERATED, A_REGENLIM) = range(len(ACCUMULATORS))
+A_BATTERY = A_CELL  # advance() books its three terms from here on
 
 CUTOFF_NONE = 0
 
 
-@kernel
+@inline_kernel
 def _record(row, sig, mod, cells, groups, state, pp, w, t, v_ref, v, omega, dist, grade,
             current, v_pack, power, torque, f_tract, f_brake, acc, limit):
-    sig[S_T, row] = t
-    sig[S_VREF, row] = v_ref
-    sig[S_V, row] = v
-    sig[S_OMEGA, row] = omega
-    sig[S_DIST, row] = dist
-    sig[S_GRADE, row] = grade
-    sig[S_VPACK, row] = v_pack
-    sig[S_I, row] = current
-    sig[S_P, row] = power
-    sig[S_TORQUE, row] = torque
-    sig[S_FTRACT, row] = f_tract
-    sig[S_FBRAKE, row] = f_brake
-    sig[S_E, row] = acc[A_TERM]
-    sig[S_Q, row] = acc[A_Q]
-    sig[S_LIMIT, row] = limit
+    sig[row, S_T] = t
+    sig[row, S_VREF] = v_ref
+    sig[row, S_V] = v
+    sig[row, S_OMEGA] = omega
+    sig[row, S_DIST] = dist
+    sig[row, S_GRADE] = grade
+    sig[row, S_VPACK] = v_pack
+    sig[row, S_I] = current
+    sig[row, S_P] = power
+    sig[row, S_TORQUE] = torque
+    sig[row, S_FTRACT] = f_tract
+    sig[row, S_FBRAKE] = f_brake
+    sig[row, S_E] = acc[A_TERM]
+    sig[row, S_Q] = acc[A_Q]
+    sig[row, S_LIMIT] = limit
     gpm = pp.groups_per_module
     q_all = 0.0
     qs_all = 0.0
+    # extremes in the same pass over the groups (numba's array.min() costs more than all the rest here)
+    v_lo = w.v_group[0]
+    v_hi = v_lo
+    soc_lo = w.soc_low[0]
+    soc_hi = w.soc_high[0]
     for m in range(pp.n_modules):
         q_mod = 0.0
         qs_mod = 0.0
         v_mod = 0.0
         for g in range(m * gpm, (m + 1) * gpm):
-            v_mod += w.v_group[g]
+            vg = w.v_group[g]
+            v_mod += vg
             q_mod += pp.group_capacity[g]
             qs_mod += pp.group_capacity[g] * w.soc_group[g]
-        mod[0, m, row] = qs_mod / q_mod
-        mod[1, m, row] = v_mod
-        mod[2, m, row] = current
+            v_lo = min(v_lo, vg)
+            v_hi = max(v_hi, vg)
+            soc_lo = min(soc_lo, w.soc_low[g])
+            soc_hi = max(soc_hi, w.soc_high[g])
+        mod[row, 0, m] = qs_mod / q_mod
+        mod[row, 1, m] = v_mod
+        mod[row, 2, m] = current
         q_all += q_mod
         qs_all += qs_mod
-    sig[S_SOC, row] = qs_all / q_all
-    sig[S_VCMIN, row] = w.v_group.min()
-    sig[S_VCMAX, row] = w.v_group.max()
-    sig[S_SOCMIN, row] = w.soc_low.min()
-    sig[S_SOCMAX, row] = w.soc_high.max()
+    sig[row, S_SOC] = qs_all / q_all
+    sig[row, S_VCMIN] = v_lo
+    sig[row, S_VCMAX] = v_hi
+    sig[row, S_SOCMIN] = soc_lo
+    sig[row, S_SOCMAX] = soc_hi
     if cells.shape[1] > 0:
         n_g, n_p = state.soc.shape
         for g in range(n_g):
@@ -164,6 +174,7 @@ def _allowed_torque(t_want, demand, v, f_aero, f_grade, f_roll, dt, vp, mp, dp, 
 def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
           vp, mp, dp, pp, state, w, sig, mod, cells, groups, acc):
     """Run up to n_steps; return (steps done, rows written, cut-off reason)."""
+    track_cells = cells.shape[1] > 0  # cell currents and throughput are only read by the record of every cell
     v = 0.0
     dist = 0.0
     integral = 0.0
@@ -261,7 +272,7 @@ def _loop(v_ref, grade_dist, grade_rad, dt, n_steps, every, cutoff_stop,
         # 4. the pack delivers it; every flow is booked over the distance the
         # step travelled, so kinetic energy and work close step by step
         v_pack, e_pack, r_pack, soc_pack = battery.advance(state, pp, dt, w, current,
-                                                           acc[A_BATTERY:A_BATTERY + 4])
+                                                           acc[A_BATTERY:A_BATTERY + 3], track_cells)
         power = v_pack * current
         acc[A_TERM] += power * dt
         if power > 0.0:
@@ -337,8 +348,9 @@ def run(cfg: Any) -> RawRun:
     soc0 = state.soc.copy()
     w = battery.work_arrays(pp)
     n_g, n_p = pp.capacity.shape
-    sig = np.zeros((len(SIGNALS), n_rows))
-    mod = np.zeros((3, pp.n_modules, n_rows))
+    # a record is one contiguous row: recording every step writes one cache line or two, not one per signal
+    sig = np.zeros((n_rows, len(SIGNALS)))
+    mod = np.zeros((n_rows, 3, pp.n_modules))
     cells = np.zeros((4, n_rows, n_g, n_p) if c.sim.record_cells else (4, 0, n_g, n_p))
     groups = np.zeros((2, n_rows, n_g) if c.sim.record_cells else (2, 0, n_g))
     acc = np.zeros(len(ACCUMULATORS))
@@ -353,10 +365,13 @@ def run(cfg: Any) -> RawRun:
         cells[3] /= 3600.0
         groups = groups[:, :rows]
     accs = dict(zip(ACCUMULATORS, acc.tolist()))
+    # The polarisation splits into what the RC branches dissipated and what they still hold.
+    accs["cell_rc_stored_j"] = battery.rc_stored_j(state, pp)
+    accs["cell_rc_loss_j"] = accs.pop("cell_polarisation_j") - accs["cell_rc_stored_j"]
     return RawRun(
         config=c,
-        signals={name: sig[i, :rows].copy() for i, name in enumerate(SIGNALS)},
-        modules=mod[:, :, :rows].copy(),
+        signals={name: sig[:rows, i].copy() for i, name in enumerate(SIGNALS)},
+        modules=np.ascontiguousarray(mod[:rows].transpose(1, 2, 0)),
         cells=cells,
         groups=groups,
         accumulators=accs,

@@ -24,11 +24,11 @@ def pack(*overrides, dt=0.1):
 
 def discharge(p, state, w, current, seconds, dt=0.1):
     """Hold a pack current; return times and terminal voltages (step ends)."""
-    losses = np.zeros(4)
+    losses = np.zeros(3)
     battery.thevenin(state, p, dt, w)
     t, v = [], []
     for n in range(int(round(seconds / dt))):
-        v_pack, *_ = battery.advance(state, p, dt, w, current, losses)
+        v_pack, *_ = battery.advance(state, p, dt, w, current, losses, True)
         t.append((n + 1) * dt)
         v.append(v_pack)
     return np.array(t), np.array(v)
@@ -100,7 +100,7 @@ def test_pack_resistance_is_groups_in_series_plus_wiring():
 def test_parallel_cells_share_current_by_their_own_resistance():
     _, p, state, w = pack(*FLAT, "battery.spread.resistance_rel_std=0.1", "battery.spread.seed=3")
     e, r, _ = battery.thevenin(state, p, 0.1, w)
-    battery.advance(state, p, 0.1, w, 80.0, np.zeros(4))
+    battery.advance(state, p, 0.1, w, 80.0, np.zeros(3), True)
     i = w.i[0]
     assert i.sum() == pytest.approx(80.0, rel=1e-12)
     # same OCV and RC state: currents inversely proportional to each cell's resistance
@@ -139,3 +139,30 @@ def test_ocv_integral_is_exact_for_the_piecewise_linear_table():
     v = battery.cell_ocv(s, p)
     numeric = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(s))])
     assert np.allclose(battery.ocv_integral(s, p), numeric, atol=1e-9)
+
+
+def test_rc_branch_dissipation_and_storage_follow_the_closed_form():
+    # a 1C step from rest: v_rc = R1 I (1 - e^(-t/tau)); stored (1/2)(tau/R1) v_rc^2, dissipated int v_rc^2/R1
+    _, p, state, w = pack(*ONE_CELL, *FLAT, "battery.soc_initial=0.8")
+    losses = np.zeros(3)
+    battery.thevenin(state, p, 0.1, w)
+    for _ in range(600):
+        battery.advance(state, p, 0.1, w, 5.0, losses, False)
+    t, tau, r1, i = 60.0, 40.0, 0.002, 5.0
+    v = r1 * i * (1 - math.exp(-t / tau))
+    stored = 0.5 * tau / r1 * v**2
+    dissipated = r1 * i**2 * (t - 2 * tau * (1 - math.exp(-t / tau)) + tau / 2 * (1 - math.exp(-2 * t / tau)))
+    assert battery.rc_stored_j(state, p) == pytest.approx(stored, rel=1e-9)
+    assert losses[1] - battery.rc_stored_j(state, p) == pytest.approx(dissipated, rel=1e-9)
+    assert losses[0] == pytest.approx(0.01 * i**2 * t, rel=1e-12)
+
+
+def test_a_groups_soc_carried_by_its_current_is_its_cells_capacity_weighted_soc():
+    _, p, state, w = pack(*FLAT, "battery.spread.capacity_rel_std=0.05", "battery.spread.resistance_rel_std=0.1",
+                          "battery.spread.soc_std=0.02")
+    losses = np.zeros(3)
+    battery.thevenin(state, p, 0.1, w)
+    for n in range(3000):
+        battery.advance(state, p, 0.1, w, 120.0 if n % 50 < 30 else -40.0, losses, False)
+    weighted = (state.soc * p.capacity).sum(axis=1) / p.group_capacity
+    assert np.allclose(w.soc_group, weighted, rtol=0, atol=1e-12)
