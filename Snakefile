@@ -9,6 +9,7 @@
 # profiles/default/ sets how a run restarts after a kill.
 
 import os
+import re
 import subprocess
 import sys
 
@@ -34,20 +35,24 @@ if not USE_CONDA and (not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os
              f"{ROOT}; run: pip install -c requirements.lock -e {ROOT}")
 
 from model.io import remove_stale_temporaries  # noqa: E402
+from pipelines.batches import batch_path  # noqa: E402
 from pipelines.plan import (  # noqa: E402
-    PAPER_TABLES, SCOPE_FIGURES, DamagedOutput, Plan, StudyError, figure_data_path, remove_damaged)
+    PAPER_TABLES, SCOPE_FIGURES, DamagedOutput, Plan, StudyError, existing_outputs, figure_data_path, remove_damaged)
 from pipelines.provenance import model_digest  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).
 CONF = os.path.abspath(config.get("conf", os.path.join(ROOT, "conf")))
+# Study files are read here; a study's points are composed when its first job is planned
+# (pipelines/plan.py), and a bad one stops the run there, before any job starts.
 try:
     PLAN = Plan.load(CONF)
 except StudyError as exc:
     sys.exit(f"Study error: {exc}")
+PLAN.on_error = lambda exc: sys.exit(f"Study error: {exc}")
 # A truncated output would be up to date for Snakemake and fail every run downstream:
 # removed here, before the DAG is built, its job runs again.
 try:
-    for path, why in remove_damaged(PLAN.results()):
+    for path, why in remove_damaged(existing_outputs(list(PLAN.studies))):
         print(f"removed a damaged output, its job reruns: {path} ({why})", file=sys.stderr)
 except DamagedOutput as exc:
     sys.exit(f"Output error: {exc}")

@@ -1,7 +1,7 @@
 """Rule aggregate_study: one row per point, a column per axis, then every summary figure."""
 
 import json
-from typing import Any, Dict, List
+from typing import List
 
 import pandas as pd
 
@@ -9,39 +9,44 @@ from model.io import write_parquet
 from pipelines import joblog, provenance
 from pipelines.plan import DAMAGED_FIX
 
+# Columns of a batch file that say how a row was computed, not what: kept in the batch files.
+BATCH_ONLY = ("config_base", "config_digest")
 
-def summary_table(summary_paths: List[str], axes: Dict[str, Dict[str, Any]]) -> pd.DataFrame:
-    """Rows in the study's point order; axis columns keep the type of the values as written."""
-    by_point = {}
-    for path in summary_paths:
-        try:
-            with open(path) as fh:
-                s = json.load(fh)
-        except ValueError as exc:   # damaged after this run's start (see plan.remove_damaged)
-            raise ValueError(f"{path}: not valid JSON ({exc}); {DAMAGED_FIX}") from None
-        by_point[s["point"]] = s
-    rows = []
-    for point_id, values in axes.items():
-        s = by_point[point_id]
-        rows.append({**values, "point": point_id, **{k: v for k, v in s.items() if k not in ("study", "point")}})
-    df = pd.DataFrame(rows)
-    # JSON null stands for NaN: a column of nulls only is a float column, not objects.
+
+def read_batch(path: str) -> pd.DataFrame:
+    try:
+        return pd.read_parquet(path)
+    except (OSError, ValueError) as exc:   # damaged after this run's start (see plan.remove_damaged)
+        raise ValueError(f"{path}: not a readable batch table ({str(exc).splitlines()[0]}); {DAMAGED_FIX}") from None
+
+
+def summary_table(batch_paths: List[str], points: List[str], axes: List[str]) -> pd.DataFrame:
+    """Rows in the study's point order; axis columns first, keeping the type of the values as written."""
+    frames = [read_batch(p) for p in batch_paths]
+    df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame({"point": []})
+    missing = sorted(set(points) - set(df["point"]))
+    if missing:
+        raise ValueError(f"{batch_paths[0] if batch_paths else 'no batch'}...: the batches hold no row for point "
+                         f"{missing[0]} (of {len(missing)} missing); {DAMAGED_FIX}")
+    df = df.set_index("point").loc[points].reset_index()
+    first = [a for a in axes if a in df.columns] + ["point"]
+    df = df[first + [c for c in df.columns if c not in first and c not in BATCH_ONLY]]
+    # A column of nulls only (e.g. no run reached cut-off) is a float column, not objects.
     for col in df.columns:
         if df[col].isna().all():
             df[col] = df[col].astype(float)
     return df
 
 
-def run(inputs: List[str], output: str, axes: Dict[str, Dict[str, Any]], study: str, scenario: str,
+def run(inputs: List[str], output: str, points: List[str], axes: List[str], study: str, scenario: str,
         description: str) -> None:
-    df = summary_table(inputs, axes)
-    axis_keys = list(next(iter(axes.values()), {}))
+    df = summary_table(inputs, points, axes)
     write_parquet(df, output, {"study": study, "scenario": scenario, "description": description,
-                               "axes": json.dumps(axis_keys), **provenance.as_metadata()})
+                               "axes": json.dumps(axes), **provenance.as_metadata()})
 
 
 if __name__ == "__main__":
     sm = globals()["snakemake"]
     joblog.start(sm)
-    run(list(sm.input), sm.output[0], sm.params.axes, sm.wildcards.study, sm.params.scenario,
-        sm.params.description)
+    run(list(sm.input), sm.output[0], list(sm.params.points), list(sm.params.axes), sm.wildcards.study,
+        sm.params.scenario, sm.params.description)

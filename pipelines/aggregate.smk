@@ -3,11 +3,12 @@
 
 rule aggregate_study:
     input:
-        lambda w: PLAN.point_files(w.study, "summary.json"),
+        lambda w: PLAN.batch_files(w.study),
     output:
         "results/{study}/summary.parquet",
     params:
-        axes=lambda w: PLAN.axes(w.study),
+        points=lambda w: PLAN.point_ids(w.study),
+        axes=lambda w: list(PLAN.studies[w.study].axes),
         scenario=lambda w: PLAN.studies[w.study].scenario,
         description=lambda w: PLAN.studies[w.study].description,
     log:

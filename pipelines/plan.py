@@ -1,20 +1,23 @@
-"""What the Snakefile builds: the studies, their resolved points, and the report's inputs.
+"""What the Snakefile builds: the studies, their batches of points, and the report's inputs.
 
-Everything is read and checked once, when Snakemake parses the workflow, so
-a bad study file stops the run before any job starts.
+Study files are read and checked when Snakemake parses the workflow; a
+study's points are composed when the first of its jobs is planned. Either
+way a bad study file stops the run before any job starts.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import sys
 from dataclasses import dataclass
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
-from .studies import Study, StudyError, load, read_yaml
+from . import batches
+from .studies import Resolved, Resolver, Study, StudyError, available, flatten, read_study, read_yaml, sweep_settings
 
 __all__ = ["Plan", "StudyError", "SCOPE_FIGURES", "PAPER_TABLES", "by_stem", "figure_data_path", "damage",
-           "remove_damaged", "DamagedOutput", "DAMAGED_FIX"]
+           "remove_damaged", "DamagedOutput", "DAMAGED_FIX", "existing_outputs", "POINT_FILES"]
 
 # The paper's seven scopes (Fig. 1 to 7) and the two extra views of the pack.
 SCOPE_FIGURES = (
@@ -44,7 +47,9 @@ def by_stem(paths: List[str], prefix: str = "") -> Dict[str, str]:
 # it is read. The Snakefile removes damaged outputs at parse time instead,
 # so their jobs run again.
 
-POINT_OUTPUTS = ("timeseries.parquet", "summary.json", "config.yaml")
+# What a batch job writes per point when its study asks for more than summaries (pipelines/batches.py).
+POINT_FILES = {"summary": (), "timeseries": ("timeseries.parquet", "config.yaml"),
+               "cells": ("timeseries.parquet", "config.yaml", "cells.parquet")}
 DAMAGED_FIX = "delete it and run snakemake again, which rebuilds it"
 
 
@@ -84,21 +89,58 @@ def remove_damaged(paths: List[str]) -> List[Tuple[str, str]]:
     return removed
 
 
+def existing_outputs(studies: List[str], results: str = "results") -> List[str]:
+    """The outputs of these studies that exist now: found by listing folders, without planning any point."""
+    out = []
+    for name in studies:
+        folder = os.path.join(results, name)
+        if not os.path.isdir(folder):
+            continue
+        with os.scandir(folder) as entries:
+            for entry in entries:
+                if entry.name == "summary.parquet":
+                    out.append(os.path.join(folder, entry.name))
+                elif entry.is_dir() and entry.name == batches.BATCH_DIR:
+                    out += sorted(os.path.join(entry.path, f) for f in os.listdir(entry.path) if f.endswith(".parquet"))
+                elif entry.is_dir():
+                    out += [os.path.join(entry.path, f) for f in POINT_FILES["cells"]
+                            if os.path.isfile(os.path.join(entry.path, f))]
+    return out
+
+
 def _read(path: str) -> Dict[str, Any]:
     return read_yaml(path) or {}
 
 
-@dataclass(frozen=True)
 class Plan:
-    conf_dir: str
-    studies: Dict[str, Study]
-    configs: Dict[str, Dict[str, str]]   # study -> point id -> resolved config YAML
-    published: Dict[str, Any]
-    report: Dict[str, Any]
+    """The studies (read and checked at once, cheaply) and their points' configs (composed when first asked).
+
+    Snakemake evaluates a rule's input and params functions only for the jobs
+    of the DAG it builds, so a call that does not touch a study never
+    composes its points: reading the study files and expanding their axes
+    costs milliseconds, composing 10,000 points a few seconds.
+    """
+
+    def __init__(self, conf_dir: str, studies: Dict[str, Study], published: Dict[str, Any],
+                 report: Dict[str, Any], settings: Dict[str, Any]):
+        self.conf_dir = conf_dir
+        self.studies = studies
+        self.published = published
+        self.report = report
+        self.settings = settings
+        self.model_digest: Optional[str] = None   # set by the Snakefile: named in the dry-run diff
+        # What a StudyError met while planning does (the Snakefile exits with it: Snakemake would
+        # otherwise wrap it in a traceback of the rule's params function).
+        self.on_error: Optional[Callable[[StudyError], None]] = None
+        self._resolver = Resolver(conf_dir)
+        self._batches: Dict[str, Dict[str, Tuple[str, ...]]] = {}
+        self._planned: Dict[str, "StudyPlan"] = {}
 
     @classmethod
     def load(cls, conf_dir: str) -> "Plan":
-        studies, configs = load(conf_dir)
+        folder = os.path.join(conf_dir, "study")
+        studies = {name: read_study(os.path.join(folder, f"{name}.yaml"), conf_dir)
+                   for name in available(conf_dir, "study")}
         published_path = os.path.join(conf_dir, "published.yaml")
         report_path = os.path.join(conf_dir, "report.yaml")
         published, report = _read(published_path), _read(report_path)
@@ -107,6 +149,9 @@ class Plan:
             raise StudyError(f"{report_path}: reference_study={ref!r} is not a study in conf/study/")
         if studies[ref].axes:
             raise StudyError(f"{report_path}: reference_study={ref!r} must have no axes (one point)")
+        if studies[ref].outputs == "summary":
+            raise StudyError(f"{studies[ref].path}: outputs='summary': the reference study's timeseries draw "
+                             "Fig. 1 to 7; expected outputs: timeseries or cells")
         for name, table in published.get("tables", {}).items():
             if table["study"] not in studies:
                 raise StudyError(
@@ -117,20 +162,66 @@ class Plan:
                     f"{published_path}: tables.{name}.axis={table['axis']!r} is not an axis of "
                     f"conf/study/{table['study']}.yaml"
                 )
-        return cls(conf_dir, studies, configs, published, report)
+        return cls(conf_dir, studies, published, report, sweep_settings(conf_dir))
+
+    # ---- batches (cheap: the study's scenario is composed once, no point) ---
+
+    def _fail(self, exc: StudyError) -> None:
+        if self.on_error is not None:
+            self.on_error(exc)
+        raise exc
+
+    def batches(self, study: str) -> Dict[str, Tuple[str, ...]]:
+        """batch id -> point ids, for one study."""
+        if study not in self._batches:
+            s = self.studies[study]
+            try:
+                base = self._resolver._base((f"scenario={s.scenario}",))
+            except Exception as exc:
+                self._fail(StudyError(f"{s.path}: composing scenario={s.scenario}: {str(exc).splitlines()[0]}"))
+            size = batches.batch_size(s, float(base.sim.duration_s), float(base.sim.output_dt_s), self.settings)
+            self._batches[study] = batches.group(s, size)
+        return self._batches[study]
+
+    def batch_files(self, study: str) -> List[str]:
+        return [batches.batch_path(study, b) for b in self.batches(study)]
+
+    def point_files(self, study: str, batch: Optional[str] = None) -> List[str]:
+        """The per-point files the study's outputs choice writes (none for summaries), of one batch or all."""
+        names = POINT_FILES[self.studies[study].outputs]
+        ids = self.batches(study)[batch] if batch else [p.id for p in self.studies[study].points]
+        return [f"results/{study}/{p}/{f}" for p in ids for f in names]
+
+    def file_studies(self) -> List[str]:
+        """Studies that write files per point: their batch jobs declare them as outputs."""
+        return [n for n, s in self.studies.items() if s.outputs != "summary"]
+
+    # ---- points (composed once per study, when first asked) ----------------
+
+    def planned(self, study: str) -> "StudyPlan":
+        if study not in self._planned:
+            s = self.studies[study]
+            try:
+                resolved = {p.id: self._resolver.resolve(s, p) for p in s.points}
+            except StudyError as exc:
+                self._fail(exc)
+            groups = self.batches(study)
+            digests = {b: batches.batch_digest([[p, resolved[p].digest] for p in ids], s)
+                       for b, ids in groups.items()}
+            bases = {key: flatten(obj) for key, obj in self._resolver.bases().items()
+                     if key in {r.base for r in resolved.values()}}
+            self._planned[study] = StudyPlan(s, groups, resolved, digests, bases)
+            if self.model_digest is not None:
+                recorded = {b: batches.read_recorded(batches.batch_path(study, b)) for b in groups}
+                line = batches.changes(s, groups, digests, bases, self.model_digest, recorded)
+                if line:
+                    print(line, file=sys.stderr)
+        return self._planned[study]
+
+    def batch_digest(self, study: str, batch: str) -> str:
+        return self.planned(study).digests[batch]
 
     # ---- paths -------------------------------------------------------------
-
-    def point_files(self, study: str, filename: str) -> List[str]:
-        return [f"results/{study}/{p.id}/{filename}" for p in self.studies[study].points]
-
-    def results(self) -> List[str]:
-        """Every point output and study summary the plan builds (relative to the working directory)."""
-        out = []
-        for name in self.studies:
-            out += [f for filename in POINT_OUTPUTS for f in self.point_files(name, filename)]
-            out.append(f"results/{name}/summary.parquet")
-        return out
 
     @property
     def reference(self) -> str:
@@ -150,6 +241,15 @@ class Plan:
         names |= {h["study"] for h in self.published["headline"]} | {self.reference}
         return {n: f"results/{n}/summary.parquet" for n in sorted(names)}
 
-    def axes(self, study: str) -> Dict[str, Dict[str, Any]]:
-        """Point id -> axis values, for a study's summary table."""
-        return {p.id: dict(p.values) for p in self.studies[study].points}
+    def point_ids(self, study: str) -> List[str]:
+        """The study's points in its order (the rows of its summary table)."""
+        return [p.id for p in self.studies[study].points]
+
+
+@dataclass(frozen=True)
+class StudyPlan:
+    study: Study
+    batches: Dict[str, Tuple[str, ...]]     # batch id -> point ids
+    resolved: Dict[str, Resolved]           # point id -> its config
+    digests: Dict[str, str]                 # batch id -> batch digest
+    bases: Dict[str, Dict[str, Any]]        # base overrides -> its flattened config

@@ -1,7 +1,7 @@
 """Rule provenance: report/provenance.md, the code and packages behind every result.
 
 Read from the ``provenance`` key that every Parquet output carries in its
-metadata, so it names the commit that computed each number, which need not
+metadata (a batch's table, pipelines/simulate_batch.py, carries its points'), so it names the commit that computed each number, which need not
 be the commit that last ran Snakemake (an unchanged point is not rerun).
 """
 
@@ -76,5 +76,5 @@ if __name__ == "__main__":
 
     sm = globals()["snakemake"]
     joblog.start(sm)
-    paths = [*sm.input.timeseries, *sm.input.summaries]
+    paths = [*sm.input.batches, *sm.input.summaries]
     write_text(build({p: read_provenance(p) for p in paths}), sm.output[0])

@@ -91,7 +91,7 @@ rule provenance:
     while README.md and every table and figure must not.
     """
     input:
-        timeseries=[f for s in PLAN.studies for f in PLAN.point_files(s, "timeseries.parquet")],
+        batches=lambda w: [f for s in PLAN.studies for f in PLAN.batch_files(s)],
         summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
     output:
         "report/provenance.md",

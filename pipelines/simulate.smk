@@ -1,22 +1,65 @@
-# One job per study point. The point's whole resolved config is a param, so
-# Snakemake reruns exactly the points whose config changed (a value in any
-# conf/ file they use); so is a digest of the model's sources, so a change to
-# the model reruns them all (and a checkout of the same code reruns none).
+# One job per batch of points (pipelines/batches.py). The batch's digest (its
+# points' whole configs, the study's output choice) is a param, so Snakemake
+# reruns exactly the batches whose points changed (a value in any conf/ file
+# they use, a point added); so is a digest of the model's sources, so a change
+# to the model reruns them all (and a checkout of the same code reruns none).
+# The params are functions: a study's points are composed only when one of its
+# jobs is in the DAG.
 
 MODEL_DIGEST = model_digest(ROOT)
+PLAN.model_digest = MODEL_DIGEST
 
 
-rule simulate_point:
-    output:
-        timeseries="results/{study}/{point}/timeseries.parquet",
-        summary="results/{study}/{point}/summary.json",
-        config="results/{study}/{point}/config.yaml",
-    params:
-        config=lambda w: PLAN.configs[w.study][w.point],
+def _batch_params(study=None, batch=None):
+    """The params of a batch job, for the wildcard rule (study and batch None) or a fixed batch."""
+    def pick(w):
+        return (study or w.study), (batch or w.batch)
+
+    return dict(
+        study=lambda w: pick(w)[0],
+        batch=lambda w: pick(w)[1],
+        points=lambda w: list(PLAN.batches(pick(w)[0])[pick(w)[1]]),
+        digest=lambda w: PLAN.batch_digest(*pick(w)),
         model=MODEL_DIGEST,
+    )
+
+
+def _one_of(names):
+    return "|".join(re.escape(n) for n in names) or "(?!)"
+
+
+# Studies of summaries only: one file per batch, a wildcard rule.
+rule simulate_batch:
+    output:
+        batch="results/{study}/batches/{batch}.parquet",
+    wildcard_constraints:
+        study=_one_of(n for n in PLAN.studies if n not in PLAN.file_studies()),
+        batch=r"all|[0-9a-f]+",
+    params:
+        **_batch_params(),
     log:
-        "results/logs/simulate_point/{study}/{point}.log",
+        "results/logs/simulate_batch/{study}/{batch}.log",
     conda:
         ENV
     script:
-        "simulate_point.py"
+        "simulate_batch.py"
+
+
+# Studies that write files per point: each batch's files are its job's outputs, so a rule per batch
+# (Snakemake derives a job's outputs from its rule, not from a function).
+for _study in PLAN.file_studies():
+    for _batch in PLAN.batches(_study):
+        rule:
+            name:
+                f"simulate_batch_{_study.replace('-', '_')}_{_batch}"
+            output:
+                batch=batch_path(_study, _batch),
+                points=PLAN.point_files(_study, _batch),
+            params:
+                **_batch_params(_study, _batch),
+            log:
+                f"results/logs/simulate_batch/{_study}/{_batch}.log",
+            conda:
+                ENV
+            script:
+                "simulate_batch.py"

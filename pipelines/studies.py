@@ -24,7 +24,11 @@ characters, and ids fit a file name (255 bytes).
 from __future__ import annotations
 
 import collections
+import dataclasses
+import hashlib
 import itertools
+import json
+import math
 import os
 import re
 from dataclasses import dataclass
@@ -35,8 +39,15 @@ from omegaconf import OmegaConf
 
 from pipelines import ROOT
 
-STUDY_KEYS = ("description", "scenario", "mode", "axes")
+STUDY_KEYS = ("description", "scenario", "mode", "axes", "outputs", "timeseries_dt_s", "batch_size", "max_points")
 MODES = ("product", "zip")
+# What a study writes per point (pipelines/batches.py): summary figures only (one file per batch), also
+# each point's timeseries, or also every cell's states.
+OUTPUTS = ("summary", "timeseries", "cells")
+# The pipeline's own settings (batch sizing, the point limit): conf/sweep.yaml.
+SWEEP_FILE = "sweep.yaml"
+SWEEP_DEFAULTS = {"max_points": 2000, "target_job_s": 60.0, "point_fixed_s": 0.02,
+                  "cost_per_simulated_s": 6.0e-5, "timeseries_cost_per_row_s": 2.0e-6}
 BASE_POINT = "base"  # the id of the one point of a study without axes
 # A study file is a few lines; a bigger one is a mistake or an attack on the parser.
 MAX_STUDY_BYTES = 64 * 1024
@@ -51,7 +62,7 @@ SAFE_VALUE_CHARS = "ASCII letters, digits, '.', '_', '+' and '-'"
 # One path component (file or folder name) on Linux and macOS file systems.
 NAME_MAX = 255
 # The longest names made of a point id and a study name (pipelines/*.smk):
-# results/logs/simulate_point/<study>/<point>.log and report/figures/study_<study>.png.
+# results/<study>/<point>/timeseries.parquet (a folder) and report/figures/study_<study>.png.
 POINT_NAME_EXTRA = len(".log")
 STUDY_NAME_EXTRA = len("study_.png")
 
@@ -75,6 +86,25 @@ class Study:
     mode: str
     axes: Dict[str, List[Any]]
     points: Tuple[Point, ...]
+    outputs: str = "summary"                  # one of OUTPUTS
+    timeseries_dt_s: Optional[float] = None   # the written timeseries' interval (None: sim.output_dt_s)
+    batch_size: Optional[int] = None          # points per job (None: from conf/sweep.yaml's target job time)
+    max_points: Optional[int] = None          # the study's own limit, needed above conf/sweep.yaml's
+
+
+def sweep_settings(conf_dir: str) -> Dict[str, Any]:
+    """conf/sweep.yaml over its defaults; an unknown key or a bad value names the file and the key."""
+    path = os.path.join(conf_dir, SWEEP_FILE)
+    doc = (read_yaml(path) if os.path.isfile(path) else None) or {}
+    shown = os.path.join(os.path.basename(os.path.abspath(conf_dir)), SWEEP_FILE)
+    if not isinstance(doc, dict):
+        raise StudyError(f"{shown}: expected a mapping with keys {list(SWEEP_DEFAULTS)}")
+    for key, value in doc.items():
+        if key not in SWEEP_DEFAULTS:
+            raise StudyError(f"{shown}: unknown key {key!r}; expected one of {list(SWEEP_DEFAULTS)}")
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+            raise StudyError(f"{shown}: {key}={value!r}: expected a number > 0")
+    return {**SWEEP_DEFAULTS, **doc}
 
 
 # --------------------------------------------------------------------------
@@ -263,9 +293,21 @@ def read_study(path: str, conf_dir: str) -> Study:
         raise StudyError(f"{path}: description is a {type(description).__name__}; expected text")
     if "${" in description:
         raise StudyError(f"{path}: description={description[:80]!r}: expected literal text (no ${{...}} interpolation)")
+    outputs = doc.get("outputs", "summary")
+    if outputs not in OUTPUTS:
+        raise StudyError(f"{path}: outputs={outputs!r}; expected one of {list(OUTPUTS)}")
+    dt = doc.get("timeseries_dt_s")
+    if dt is not None:
+        if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not dt > 0:
+            raise StudyError(f"{path}: timeseries_dt_s={dt!r}: expected a number of seconds > 0")
+        if outputs == "summary":
+            raise StudyError(f"{path}: timeseries_dt_s={dt!r}: applies to written timeseries; expected "
+                             "outputs: timeseries or cells with it")
+    batch_size, max_points = (_count(path, k, doc.get(k)) for k in ("batch_size", "max_points"))
     for key in axes_raw:
         check_key(path, str(key))
     axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
+    check_size(path, axes, mode, max_points, sweep_settings(conf_dir)["max_points"])
     points = expand(axes, mode, path)
     check_names(name, path, points)
     return Study(
@@ -276,7 +318,33 @@ def read_study(path: str, conf_dir: str) -> Study:
         mode=mode,
         axes=axes,
         points=tuple(points),
+        outputs=outputs,
+        timeseries_dt_s=None if dt is None else float(dt),
+        batch_size=batch_size,
+        max_points=max_points,
     )
+
+
+def _count(path: str, key: str, value: Any) -> Optional[int]:
+    if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+        raise StudyError(f"{path}: {key}={value!r}: expected a whole number >= 1")
+    return value
+
+
+def check_size(path: str, axes: Dict[str, List[Any]], mode: str, max_points: Optional[int], limit: int) -> None:
+    """A study above conf/sweep.yaml's max_points runs only if its own file says so, before it is expanded.
+
+    Ten axes of ten values are a few lines and 10^10 points: a typo should not plan a month of work.
+    """
+    sizes = [len(v) for v in axes.values()]
+    count = 1 if not sizes else (max(sizes) if mode == "zip" else math.prod(sizes))
+    if max_points is None and count > limit:
+        raise StudyError(f"{path}: {count} points, above the limit of {limit} points (max_points in "
+                         f"conf/{SWEEP_FILE}); a study this big runs only with max_points: {count} (or more) "
+                         "in its study file")
+    if max_points is not None and count > max_points:
+        raise StudyError(f"{path}: {count} points, above the study's max_points: {max_points}; expected at most "
+                         f"that many, or a larger max_points")
 
 
 def available(conf_dir: str, group: str) -> List[str]:
@@ -291,16 +359,70 @@ def available(conf_dir: str, group: str) -> List[str]:
 # resolving points into whole configs
 
 
-class Resolver:
-    """Composes each point's whole config; Hydra composes once per scenario and group choice.
+@dataclass(frozen=True)
+class Resolved:
+    """One point, resolved: its validated config, the base it was set on, and a digest of the whole."""
+    point: Point
+    config: Any    # model.config.Config, validated
+    base: str      # the Hydra overrides of its base config (scenario and group choices), e.g. "scenario=reference"
+    digest: str    # sha256 of the point's whole config: equal digests, equal configs
 
-    Composing is the slow part (about 0.1 s); scalar axis values are then set
-    on the typed config, which checks their types as Hydra would.
+
+def flatten(obj: Any, prefix: str = "") -> Dict[str, Any]:
+    """A config dataclass as {dotted key: value}, lists kept whole (what a study axis or a diff names)."""
+    out: Dict[str, Any] = {}
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        if dataclasses.is_dataclass(value):
+            out.update(flatten(value, f"{prefix}{f.name}."))
+        else:
+            out[f"{prefix}{f.name}"] = value
+    return out
+
+
+def _digest(items: Any) -> str:
+    return hashlib.sha256(json.dumps(items, sort_keys=True, default=repr).encode()).hexdigest()
+
+
+def _replace(obj: Any, parts: List[str], value: Any) -> Any:
+    """A copy of a nested dataclass with one dotted field changed (the rest shared, never mutated)."""
+    if len(parts) == 1:
+        return dataclasses.replace(obj, **{parts[0]: value})
+    return dataclasses.replace(obj, **{parts[0]: _replace(getattr(obj, parts[0]), parts[1:], value)})
+
+
+def _has_interpolation(node: Any) -> bool:
+    if OmegaConf.is_dict(node):
+        return any(OmegaConf.is_interpolation(node, k) or _has_interpolation(node[k]) for k in node.keys())
+    if OmegaConf.is_list(node):
+        return any(OmegaConf.is_interpolation(node, i) or _has_interpolation(node[i]) for i in range(len(node)))
+    return False
+
+
+class Resolver:
+    """Resolves points into whole, validated configs: Hydra once per base, then each point's values set cheaply.
+
+    Composing is the slow part (about 0.1 s), so Hydra composes once per
+    scenario and group choice (a base). Each distinct axis value is set once
+    on a scratch copy of the base's DictConfig, which checks its key and type
+    as Hydra would and gives the typed value; a point is then its base's
+    validated dataclass with its values replaced (dataclasses.replace) and
+    validated again (model.config.validate, 0.3 ms), so 10,000 points
+    resolve in a few seconds. A base with an interpolation (``${...}``) could
+    derive a value from an axis key, so its points take the slow road: a copy
+    of the DictConfig each, set, then converted.
     """
 
     def __init__(self, conf_dir: str):
         self.conf_dir = conf_dir
         self._composed: Dict[Tuple[str, ...], Any] = {}
+        self._objects: Dict[Tuple[str, ...], Any] = {}
+        self._scratch: Dict[Tuple[str, ...], Any] = {}
+        self._typed: Dict[Tuple[Any, ...], Any] = {}
+        self._base_digests: Dict[Tuple[Any, ...], str] = {}
+        self._options: Dict[str, List[str]] = {}
+        self._groups: Dict[str, bool] = {}
+        self._cycles_found: set = set()
 
     def _base(self, overrides: Tuple[str, ...]):
         if overrides not in self._composed:
@@ -310,17 +432,19 @@ class Resolver:
         return self._composed[overrides]
 
     def is_group(self, key: str) -> bool:
-        return os.path.isdir(os.path.join(self.conf_dir, key.replace(".", "/")))
+        if key not in self._groups:
+            self._groups[key] = os.path.isdir(os.path.join(self.conf_dir, key.replace(".", "/")))
+        return self._groups[key]
 
-    def config(self, study: Study, point: Point):
-        """The validated, resolved DictConfig of one point (raises StudyError naming file and key)."""
-        from model.config import ConfigError, to_config
-
+    def _split(self, study: Study, point: Point) -> Tuple[Tuple[str, ...], List[Tuple[str, Any]]]:
+        """The point's base (Hydra overrides) and its scalar values."""
         groups, scalars = [], []
         for key, value in point.values.items():
             (groups if self.is_group(key) else scalars).append((key, value))
         for key, value in groups:
-            options = available(self.conf_dir, key.replace(".", "/"))
+            if key not in self._options:
+                self._options[key] = available(self.conf_dir, key.replace(".", "/"))
+            options = self._options[key]
             if format_value(value) not in options:
                 raise StudyError(
                     f"{study.path}: axes.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
@@ -329,19 +453,99 @@ class Resolver:
         overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
         if "scenario" not in point.values:  # a scenario axis overrides the study's scenario
             overrides = (f"scenario={study.scenario}", *overrides)
+        return overrides, scalars
+
+    def _composed_base(self, study: Study, overrides: Tuple[str, ...]):
         try:
-            cfg = self._base(overrides).copy()
+            return self._base(overrides)
         except Exception as exc:  # a broken file in conf/, named by Hydra's message
             raise StudyError(f"{study.path}: composing {list(overrides)}: {str(exc).splitlines()[0]}") from None
-        for key, value in scalars:
-            self._set(cfg, study, key, value)
+
+    def _object(self, study: Study, point: Point, overrides: Tuple[str, ...]):
+        """The base as an (unvalidated) dataclass: its points may make a base that is invalid alone valid."""
+        if overrides not in self._objects:
+            from model.config import ConfigError, _refuse_unknown_keys
+
+            base = self._composed_base(study, overrides)
+            try:
+                _refuse_unknown_keys(base)
+                self._objects[overrides] = OmegaConf.to_object(base)
+            except Exception as exc:
+                keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
+                msg = str(exc) if isinstance(exc, ConfigError) else str(exc).splitlines()[0]
+                raise StudyError(f"{study.path}: point {point.id} ({keys}): {msg}") from None
+        return self._objects[overrides]
+
+    def _typed_value(self, study: Study, overrides: Tuple[str, ...], key: str, value: Any) -> Any:
+        """An axis value as the config holds it (250 -> 250.0 for a float key), checked once per value."""
+        memo = (overrides, key, type(value).__name__, format_value(value))
+        if memo not in self._typed:
+            if overrides not in self._scratch:
+                self._scratch[overrides] = self._composed_base(study, overrides).copy()
+            scratch = self._scratch[overrides]
+            self._set(scratch, study, key, value)
+            self._typed[memo] = OmegaConf.select(scratch, key)
+        return self._typed[memo]
+
+    def _interpolated(self, study: Study, overrides: Tuple[str, ...]) -> bool:
+        memo = ("interpolated", overrides)
+        if memo not in self._typed:
+            self._typed[memo] = _has_interpolation(self._composed_base(study, overrides))
+        return self._typed[memo]
+
+    def _base_digest(self, overrides: Tuple[str, ...], obj: Any, set_keys: Tuple[str, ...]) -> str:
+        """Digest of a base without the keys each point sets itself: with the point's values, its whole config."""
+        memo = (overrides, set_keys)
+        if memo not in self._base_digests:
+            self._base_digests[memo] = _digest({k: v for k, v in flatten(obj).items() if k not in set_keys})
+        return self._base_digests[memo]
+
+    def resolve(self, study: Study, point: Point) -> Resolved:
+        """One point, validated (raises StudyError naming the file, the point and the key)."""
+        from model.config import ConfigError, to_config, validate
+
+        overrides, scalars = self._split(study, point)
+        keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
         try:
-            to_config(cfg)
+            if self._interpolated(study, overrides):
+                cfg = self._composed_base(study, overrides).copy()
+                for key, value in scalars:
+                    self._set(cfg, study, key, value)
+                if study.outputs == "cells":
+                    cfg.sim.record_cells = True
+                obj = to_config(cfg)
+                digest = _digest(flatten(obj))
+            else:
+                base = self._object(study, point, overrides)
+                typed = [(k, self._typed_value(study, overrides, k, v)) for k, v in scalars]
+                if study.outputs == "cells" and "sim.record_cells" not in point.values:
+                    typed.append(("sim.record_cells", True))   # what the study asked to be written
+                obj = base
+                for key, value in typed:
+                    obj = _replace(obj, key.split("."), value)
+                obj = validate(obj)
+                typed.sort()
+                digest = _digest([self._base_digest(overrides, base, tuple(k for k, _ in typed)), typed])
         except ConfigError as exc:
-            keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
             raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
-        check_cycle_file(study, point, cfg)
-        return cfg
+        if study.timeseries_dt_s is not None:
+            ratio = study.timeseries_dt_s / obj.sim.output_dt_s
+            if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
+                raise StudyError(f"{study.path}: timeseries_dt_s={study.timeseries_dt_s}: expected a whole multiple "
+                                 f"of sim.output_dt_s={obj.sim.output_dt_s} (point {point.id})")
+        cycle = (obj.cycle.source, obj.cycle.path)
+        if cycle not in self._cycles_found:
+            check_cycle_file(study, point, obj)
+            self._cycles_found.add(cycle)
+        return Resolved(point=point, config=obj, base=",".join(overrides), digest=digest)
+
+    def bases(self) -> Dict[str, Any]:
+        """The base configs composed so far (as dataclasses), by their overrides joined with ','."""
+        return {",".join(k): v for k, v in self._objects.items()}
+
+    def config(self, study: Study, point: Point):
+        """The validated config of one point as a DictConfig (what Hydra would compose)."""
+        return OmegaConf.structured(self.resolve(study, point).config)
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
         node, path = cfg, []

@@ -1,0 +1,157 @@
+"""Points into batches: many points per job, grouped so that a study can grow without reshuffling.
+
+A job costs about 2.5 s before its first point (imports, numba's cache,
+composing), while a 1000 s reference point costs about 0.07 s, so a study
+runs its points in batches, one job each. A batch is every point whose id's
+sha256 starts with the same ``length`` hex digits (``all`` when length is 0).
+The length is the smallest with ``points / 16**length <= batch size``: it
+depends only on the study's size, and changes by 16x jumps, so adding points
+to a study leaves every existing point in its batch until the study grows
+past the next jump; only the batches that gained a point rerun. Batches then
+hold between 1/16 of the batch size and the whole of it.
+
+The batch size is the study's own ``batch_size:``, or the points that fit in
+``target_job_s`` at the cost estimated for its scenario (conf/sweep.yaml: a
+fixed cost per point plus a measured cost per simulated second and per
+written row).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Tuple
+
+from .studies import Study
+
+BATCH_DIR = "batches"
+ALL = "all"   # the one batch of a study whose prefix length is 0
+# The Parquet metadata keys of a batch file (besides provenance).
+META_DIGEST = "sweep.digest"
+META_BASES = "sweep.bases"
+
+
+def prefix_length(n_points: int, batch_size: int) -> int:
+    """Hex digits of the point hash that name a batch: the smallest with points / 16**length <= batch_size."""
+    length = 0
+    while n_points > batch_size * 16 ** length:
+        length += 1
+    return length
+
+
+def batch_of(point_id: str, length: int) -> str:
+    return hashlib.sha256(point_id.encode()).hexdigest()[:length] if length else ALL
+
+
+def point_cost_s(duration_s: float, output_dt_s: float, outputs: str, settings: Dict[str, Any]) -> float:
+    """The estimated CPU time of one point (conf/sweep.yaml), outside a job's start-up."""
+    cost = settings["point_fixed_s"] + duration_s * settings["cost_per_simulated_s"]
+    if outputs != "summary":
+        cost += duration_s / output_dt_s * settings["timeseries_cost_per_row_s"]
+    return cost
+
+
+def batch_size(study: Study, duration_s: float, output_dt_s: float, settings: Dict[str, Any]) -> int:
+    if study.batch_size is not None:
+        return study.batch_size
+    return max(1, int(settings["target_job_s"] / point_cost_s(duration_s, output_dt_s, study.outputs, settings)))
+
+
+def group(study: Study, size: int) -> Dict[str, Tuple[str, ...]]:
+    """batch id -> its point ids in study order; batch ids sorted."""
+    length = prefix_length(len(study.points), size)
+    out: Dict[str, List[str]] = {}
+    for p in study.points:
+        out.setdefault(batch_of(p.id, length), []).append(p.id)
+    return {b: tuple(out[b]) for b in sorted(out)}
+
+
+def batch_path(study: str, batch: str) -> str:
+    return f"results/{study}/{BATCH_DIR}/{batch}.parquet"
+
+
+def batch_digest(point_digests: List[Tuple[str, str]], study: Study) -> str:
+    """What a batch job computes and writes: its points' configs and the study's output choices."""
+    doc = {"points": point_digests, "outputs": study.outputs, "timeseries_dt_s": study.timeseries_dt_s}
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
+
+
+# --------------------------------------------------------------------------
+# what changed since the outputs were written (printed by every Snakemake call that plans the study)
+
+
+@dataclass(frozen=True)
+class Recorded:
+    digest: str
+    bases: Dict[str, Dict[str, Any]]     # base overrides -> flattened config of the base
+    points: Dict[str, str]               # point id -> its config digest
+    model_digest: Optional[str]
+
+
+def read_recorded(path: str) -> Optional[Recorded]:
+    """What a batch file says it was computed from; None if there is none or it cannot be read."""
+    import pyarrow.parquet as pq
+
+    if not os.path.isfile(path):
+        return None
+    try:
+        meta = {k.decode(): v.decode() for k, v in (pq.read_schema(path).metadata or {}).items()}
+        table = pq.read_table(path, columns=["point", "config_digest"]).to_pydict()
+        model = json.loads(meta["provenance"])["code"]["model_digest"] if "provenance" in meta else None
+        return Recorded(meta[META_DIGEST], json.loads(meta[META_BASES]),
+                        dict(zip(table["point"], table["config_digest"])), model)
+    except (OSError, ValueError, KeyError):   # damaged or from an older layout: it reruns, nothing to name
+        return None
+
+
+def _show(value: Any) -> str:
+    text = json.dumps(value) if not isinstance(value, str) else value
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def changes(study: Study, batches: Dict[str, Tuple[str, ...]], digests: Dict[str, str],
+            bases: Dict[str, Dict[str, Any]], model_digest: str,
+            recorded: Dict[str, Optional[Recorded]], max_keys: int = 6) -> Optional[str]:
+    """One line naming what changed for the study's existing batches, or None if none changed.
+
+    Compares each existing batch's recorded digest with the planned one; for
+    those that differ, the config keys whose values moved (in the bases, not
+    counting the keys the study's axes set per point), the points added or
+    dropped, and the model.
+    """
+    axis_keys = set(study.axes)
+    stale, keys, added, dropped, model_changed, new = [], {}, 0, 0, False, 0
+    for bid, points in batches.items():
+        rec = recorded.get(bid)
+        if rec is None:
+            new += 1
+            continue
+        if rec.digest == digests[bid] and rec.model_digest in (None, model_digest):
+            continue
+        stale.append(bid)
+        model_changed |= rec.model_digest not in (None, model_digest)
+        added += len(set(points) - set(rec.points))
+        dropped += len(set(rec.points) - set(points))
+        for base, flat in bases.items():
+            old = rec.bases.get(base)
+            if old is None:
+                continue
+            for key in flat:
+                if key not in axis_keys and key in old and old[key] != flat[key]:
+                    keys.setdefault(key, (old[key], flat[key]))
+    if not stale:
+        return None
+    what = [f"{k} {_show(a)} -> {_show(b)}" for k, (a, b) in list(keys.items())[:max_keys]]
+    if len(keys) > max_keys:
+        what.append(f"and {len(keys) - max_keys} more keys")
+    if added or dropped:
+        what.append(f"{added} point(s) added, {dropped} dropped")
+    if model_changed:
+        what.append("model/ changed")
+    if not what:
+        what.append("the study's outputs choice or a point's own value")
+    tail = f" ({new} new)" if new else ""
+    return (f"study {study.name}: {len(stale)} of {len(batches)} batches rerun{tail}, changed since their outputs: "
+            + "; ".join(what))
