@@ -13,6 +13,7 @@ import json
 import logging
 import math
 import os
+import resource
 from typing import Any, Dict, List, Optional
 
 import numpy as np
@@ -75,6 +76,9 @@ def run(conf_dir: str, study_name: str, batch: str, points: List[str], digest: s
     write_parquet(pd.DataFrame(rows), output, {
         "study": study.name, "batch": batch, batches.META_DIGEST: digest,
         batches.META_BASES: json.dumps(bases, sort_keys=True), **meta})
+    # The job's own peak: benchmarks/sweep_scale.py reads it from the log.
+    log.info("batch %s done: %d points, peak memory %.0f MB", batch, len(points),
+             resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
 
 
 def write_point_files(study, r, result: model.Result, folder: str, meta: Dict[str, str]) -> None:

@@ -604,21 +604,30 @@ def load(conf_dir: str) -> Tuple[Dict[str, Study], Dict[str, Dict[str, str]]]:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    """``python -m pipelines.studies``: list the studies and their points (and check them)."""
+    """``python -m pipelines.studies``: list the studies, their batches and points (and check them)."""
     import argparse
+
+    from pipelines.plan import Plan
 
     ap = argparse.ArgumentParser(description=main.__doc__)
     ap.add_argument("--conf", default=os.path.join(ROOT, "conf"))
+    ap.add_argument("--points", action="store_true", help="also list every point")
     args = ap.parse_args(argv)
     try:
-        studies, _ = load(args.conf)
+        plan = Plan.load(args.conf)
+        for name in plan.studies:
+            plan.planned(name)   # composes and checks every point
     except StudyError as exc:
         print(f"error: {exc}")
         return 2
-    for s in studies.values():
-        print(f"{s.name}: {s.description} [scenario {s.scenario}, {s.mode}, {len(s.points)} points]")
-        for p in s.points:
-            print(f"  results/{s.name}/{p.id}/")
+    for s in plan.studies.values():
+        groups = plan.batches(s.name)
+        print(f"{s.name}: {s.description} [scenario {s.scenario}, {s.mode}, {len(s.points)} points in "
+              f"{len(groups)} batches, outputs: {s.outputs}]")
+        for batch, ids in groups.items():
+            print(f"  results/{s.name}/batches/{batch}.parquet: {len(ids)} points")
+            for p in ids if args.points else ():
+                print(f"    {p}")
     return 0
 
 

@@ -33,6 +33,11 @@ def planned_jobs(stdout):
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", stdout, re.M)}
 
 
+def batch_jobs(stdout):
+    """Batch jobs in a dry run: the wildcard rule and the rules of studies that write files per point."""
+    return sum(n for rule, n in planned_jobs(stdout).items() if rule.startswith("simulate_batch"))
+
+
 @pytest.fixture
 def conf(tmp_path):
     target = tmp_path / "conf"
@@ -40,12 +45,16 @@ def conf(tmp_path):
     return target
 
 
-def test_dry_run_plans_one_simulation_per_study_point(tmp_path):
+def test_dry_run_plans_one_simulation_per_batch_covering_every_study_point(tmp_path):
     run = snakemake(tmp_path / "work", "-n")
     assert run.returncode == 0, run.stderr
-    all_studies, _ = studies.load(os.path.join(ROOT, "conf"))
+    the_plan = plan.Plan.load(os.path.join(ROOT, "conf"))
+    all_studies = the_plan.studies
     jobs = planned_jobs(run.stdout)
-    assert jobs["simulate_point"] == sum(len(s.points) for s in all_studies.values())
+    assert batch_jobs(run.stdout) == sum(len(the_plan.batches(s)) for s in all_studies)
+    for name, study in all_studies.items():
+        in_batches = [p for ids in the_plan.batches(name).values() for p in ids]
+        assert sorted(in_batches) == sorted(p.id for p in study.points)
     assert jobs["aggregate_study"] == jobs["study_report"] == len(all_studies)
     assert jobs["scope_figures"] == jobs["paper_tables"] == jobs["report"] == 1
 
@@ -70,8 +79,9 @@ def test_a_bad_study_file_stops_the_workflow_before_any_job(tmp_path, conf):
 
 
 def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, conf):
+    # batch_size 1: each point in its own batch (their hashes start 9 and 1; 295's with 7)
     (conf / "study" / "tiny.yaml").write_text(
-        "description: Two masses\nscenario: reference\naxes:\n  vehicle.mass_kg: 250, 290\n")
+        "description: Two masses\nscenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 290\n")
     work = tmp_path / "work"
     targets = ["results/tiny/summary.parquet", "report/figures/study_tiny.png", "report/tables/study_tiny.csv"]
     run = snakemake(work, *targets, conf=conf)
@@ -83,23 +93,27 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     assert list(summary["point"]) == ["vehicle.mass_kg=250", "vehicle.mass_kg=290"]
     assert summary["energy_kwh"].iloc[1] > summary["energy_kwh"].iloc[0]   # heavier costs more
     assert summary["grade_force_15deg_n"].iloc[1] > summary["grade_force_15deg_n"].iloc[0]
-    point = work / "results" / "tiny" / "vehicle.mass_kg=290"
-    assert "mass_kg: 290.0" in read_metadata(str(point / "timeseries.parquet"))["model.config"]
-    assert json.loads((point / "summary.json").read_text())["point"] == "vehicle.mass_kg=290"
+    batch = pd.read_parquet(work / "results" / "tiny" / "batches" / "1.parquet")
+    assert list(batch["point"]) == ["vehicle.mass_kg=290"]
+    bases = json.loads(read_metadata(str(work / "results" / "tiny" / "batches" / "1.parquet"))["sweep.bases"])
+    assert bases["scenario=reference"]["vehicle.mass_kg"] == 270.0   # the base; the point sets 290
+    assert not (work / "results" / "tiny" / "vehicle.mass_kg=290").exists()   # outputs: summary
     assert (work / "report" / "figures" / "study_tiny.png").stat().st_size > 10_000
 
     again = snakemake(work, "-n", *targets, conf=conf)
     assert "Nothing to be done" in again.stdout, again.stdout
 
     (conf / "study" / "tiny.yaml").write_text(
-        "description: Two masses\nscenario: reference\naxes:\n  vehicle.mass_kg: 250, 295\n")
-    changed = planned_jobs(snakemake(work, "-n", *targets, conf=conf).stdout)
-    assert changed["simulate_point"] == 1   # the new point only; 250 kg is kept
+        "description: Two masses\nscenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 295\n")
+    dry = snakemake(work, "-n", *targets, conf=conf).stdout
+    changed = planned_jobs(dry)
+    assert batch_jobs(dry) == changed["simulate_batch"] == 1   # the new point's batch only; 250 kg is kept
+    assert "results/tiny/batches/7.parquet" in dry
     assert changed["aggregate_study"] == changed["study_report"] == 1
 
 
 def test_changing_a_config_value_reruns_exactly_the_points_that_use_it(tmp_path, conf):
-    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250, 290\n")
+    (conf / "study" / "tiny.yaml").write_text("scenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 290\n")
     work = tmp_path / "work"
     target = "results/tiny/summary.parquet"
     assert snakemake(work, target, conf=conf).returncode == 0
@@ -110,21 +124,63 @@ def test_changing_a_config_value_reruns_exactly_the_points_that_use_it(tmp_path,
     # the cell table is used by every point: both rerun.
     cell = conf / "battery" / "cell" / "simscape_default.yaml"
     cell.write_text(cell.read_text().replace("capacity_ah: 5.0", "capacity_ah: 5.5"))
-    assert planned_jobs(snakemake(work, "-n", target, conf=conf).stdout)["simulate_point"] == 2
+    assert batch_jobs(snakemake(work, "-n", target, conf=conf).stdout) == 2
+
+
+def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
+    (conf / "study" / "motors.yaml").write_text(
+        "scenario: reference\nbatch_size: 1\naxes:\n  motor: pmsm_8p4kw, pmsm_8p4kw_losses\n")
+    work = tmp_path / "work"
+    target = "results/motors/summary.parquet"
+    assert snakemake(work, target, conf=conf).returncode == 0
+    losses = conf / "motor" / "pmsm_8p4kw_losses.yaml"   # the second point's motor only
+    losses.write_text(losses.read_text() + "gear_ratio: 8.5\n")
+    dry = snakemake(work, "-n", target, conf=conf).stdout
+    assert batch_jobs(dry) == 1, dry
+    assert "results/motors/batches/b.parquet" in dry and "results/motors/batches/6.parquet" not in dry
+
+
+def test_a_dry_run_names_the_config_key_that_changed_since_the_outputs(tmp_path, conf):
+    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250, 290\n")
+    work = tmp_path / "work"
+    target = "results/tiny/summary.parquet"
+    assert snakemake(work, target, conf=conf).returncode == 0
+    cell = conf / "battery" / "cell" / "simscape_default.yaml"
+    cell.write_text(cell.read_text().replace("capacity_ah: 5.0", "capacity_ah: 5.5"))
+    vehicle = conf / "vehicle" / "ebaja_atv.yaml"   # the axis' own key: every point sets it, so no change
+    vehicle.write_text(re.sub(r"mass_kg: [0-9.]+", "mass_kg: 271.0", vehicle.read_text()))
+    dry = snakemake(work, "-n", target, conf=conf)
+    assert "study tiny: 1 of 1 batches rerun, changed since their outputs: battery.cell.capacity_ah 5.0 -> 5.5" \
+        in dry.stderr, dry.stderr
+    assert "vehicle.mass_kg" not in dry.stderr
+    assert len(dry.stdout) + len(dry.stderr) < 20_000   # no config dumps
+
+
+def test_a_target_of_one_study_does_not_compose_another(tmp_path, short_tiny):
+    # Its study file reads well; only composing its points would find the bad value.
+    (short_tiny / "study" / "other.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: -5, 10\n")
+    work = tmp_path / "work"
+    assert snakemake(work, "-n", "results/tiny/summary.parquet", conf=short_tiny).returncode == 0
+    whole = snakemake(work, "-n", conf=short_tiny)
+    assert whole.returncode != 0
+    assert "Study error: conf/study/other.yaml: point vehicle.mass_kg=-5" in whole.stdout + whole.stderr
 
 
 def test_every_parquet_output_carries_its_provenance(tmp_path, conf):
-    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250\n")
+    (conf / "study" / "tiny.yaml").write_text(
+        "scenario: reference\noutputs: timeseries\naxes:\n  vehicle.mass_kg: 250\n")
     work = tmp_path / "work"
     assert snakemake(work, "results/tiny/summary.parquet", conf=conf).returncode == 0
     for path in [work / "results" / "tiny" / "vehicle.mass_kg=250" / "timeseries.parquet",
+                 work / "results" / "tiny" / "batches" / "all.parquet",
                  work / "results" / "tiny" / "summary.parquet"]:
         p = json.loads(read_metadata(str(path))["provenance"])
         assert re.fullmatch(r"[0-9a-f]{40}", p["code"]["git_commit"])
         assert isinstance(p["code"]["git_dirty"], bool)
         assert p["code"]["model_digest"] == provenance.model_digest()
         assert p["packages"]["numpy"] == np.__version__ and p["packages"]["python"] == platform.python_version()
-    assert (work / "results" / "logs" / "simulate_point" / "tiny" / "vehicle.mass_kg=250.log").exists()
+    log = work / "results" / "logs" / "simulate_batch" / "tiny" / "all.log"
+    assert "1/1 points of batch all" in log.read_text()
 
 
 def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_model(tmp_path):
@@ -139,6 +195,35 @@ def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_
 
 
 # --------------------------------------------------------------------------
+# what a study writes (outputs:)
+
+
+def test_each_outputs_choice_writes_what_it_says(tmp_path, conf):
+    scenario = conf / "scenario" / "reference.yaml"
+    scenario.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", scenario.read_text()))
+    for name, extra in [("sums", "outputs: summary"), ("series", "outputs: timeseries\ntimeseries_dt_s: 1.0"),
+                        ("cells", "outputs: cells")]:
+        (conf / "study" / f"{name}.yaml").write_text(f"scenario: reference\n{extra}\naxes:\n  vehicle.mass_kg: 250\n")
+    work = tmp_path / "work"
+    run = snakemake(work, *(f"results/{n}/summary.parquet" for n in ("sums", "series", "cells")), conf=conf)
+    assert run.returncode == 0, run.stderr
+    files = {n: sorted(str(p.relative_to(work / "results" / n)) for p in (work / "results" / n).rglob("*")
+                       if p.is_file()) for n in ("sums", "series", "cells")}
+    point = "vehicle.mass_kg=250"
+    assert files["sums"] == ["batches/all.parquet", "summary.parquet"]
+    assert files["series"] == ["batches/all.parquet", "summary.parquet", f"{point}/config.yaml",
+                               f"{point}/timeseries.parquet"]
+    assert files["cells"] == ["batches/all.parquet", "summary.parquet", f"{point}/cells.parquet",
+                              f"{point}/config.yaml", f"{point}/timeseries.parquet"]
+    series = pd.read_parquet(work / "results" / "series" / point / "timeseries.parquet")
+    assert list(series["time_s"]) == pytest.approx(np.arange(0.0, 61.0, 1.0))   # every 1 s, not 0.1 s
+    cells = pd.read_parquet(work / "results" / "cells" / point / "cells.parquet")
+    assert len(cells) == 601 * 320   # every cell at every output step
+    assert pd.read_parquet(work / "results" / "sums" / "summary.parquet")["energy_kwh"].iloc[0] == \
+        pytest.approx(pd.read_parquet(work / "results" / "series" / "summary.parquet")["energy_kwh"].iloc[0])
+
+
+# --------------------------------------------------------------------------
 # damaged outputs
 
 
@@ -147,7 +232,8 @@ def short_tiny(conf):
     """conf/ with a one-point study in a 60 s reference scenario."""
     scenario = conf / "scenario" / "reference.yaml"
     scenario.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", scenario.read_text()))
-    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250\n")
+    (conf / "study" / "tiny.yaml").write_text(
+        "scenario: reference\noutputs: timeseries\naxes:\n  vehicle.mass_kg: 250\n")
     return conf
 
 
@@ -155,7 +241,8 @@ def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(tmp_path, short
     work = tmp_path / "work"
     assert snakemake(work, "results/tiny/summary.parquet", conf=short_tiny).returncode == 0
     point = work / "results" / "tiny" / "vehicle.mass_kg=250"
-    damaged = [point / "timeseries.parquet", point / "summary.json", work / "results" / "tiny" / "summary.parquet"]
+    damaged = [point / "timeseries.parquet", work / "results" / "tiny" / "batches" / "all.parquet",
+               work / "results" / "tiny" / "summary.parquet"]
     for path in damaged:
         path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])   # as a full disk or a cut copy leaves it
 
@@ -164,7 +251,7 @@ def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(tmp_path, short
     for path in damaged:
         assert f"removed a damaged output, its job reruns: {path.relative_to(work)} (" in rerun.stderr, rerun.stderr
     pq.read_metadata(point / "timeseries.parquet")
-    assert json.loads((point / "summary.json").read_text())["point"] == "vehicle.mass_kg=250"
+    assert "mass_kg: 250.0" in (point / "config.yaml").read_text()
     assert list(pd.read_parquet(work / "results" / "tiny" / "summary.parquet")["vehicle.mass_kg"]) == [250]
 
 
@@ -182,9 +269,9 @@ def test_a_damaged_output_that_cannot_be_removed_stops_the_run_naming_it_and_the
     assert "cannot be removed (Permission denied); delete it by hand and run snakemake again" in str(err.value)
 
 
-def test_a_point_summary_damaged_during_a_run_is_named_with_the_fix_where_it_is_read(tmp_path):
-    summary = tmp_path / "summary.json"
-    summary.write_text('{"point": "vehicle.mass_kg=2')
-    with pytest.raises(ValueError, match=re.escape(f"{summary}: not valid JSON (") + ".*"
+def test_a_batch_table_damaged_during_a_run_is_named_with_the_fix_where_it_is_read(tmp_path):
+    batch = tmp_path / "all.parquet"
+    batch.write_bytes(b"PAR1 cut short")
+    with pytest.raises(ValueError, match=re.escape(f"{batch}: not a readable batch table (") + ".*"
                        + "delete it and run snakemake again, which rebuilds it"):
-        aggregate.summary_table([str(summary)], {"vehicle.mass_kg=250": {"vehicle.mass_kg": 250}})
+        aggregate.summary_table([str(batch)], ["vehicle.mass_kg=250"], ["vehicle.mass_kg"])

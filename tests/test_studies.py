@@ -274,3 +274,28 @@ def test_the_projects_studies_reproduce_the_papers_sweeps():
     assert axis_values["vehicle_mass"] == {"vehicle.mass_kg": [240, 255, 270, 285, 300]}
     assert axis_values["battery_config"] == {"battery.modules_in_series": [4, 5, 6]}
     assert s["gear_ratio"].scenario == "endurance_4h"
+
+
+def test_a_study_above_the_point_limit_is_refused_unless_it_sets_max_points(conf):
+    (conf / "sweep.yaml").write_text("max_points: 3\n")
+    message = refused(conf, "axes:\n  vehicle.mass_kg: 240, 250\n  motor.gear_ratio: 7, 8\n")
+    assert "4 points, above the limit of 3 points (max_points in conf/sweep.yaml); a study this big runs only " \
+        "with max_points: 4 (or more) in its study file" in message, message
+    write_study(conf, "bad", "max_points: 4\naxes:\n  vehicle.mass_kg: 240, 250\n  motor.gear_ratio: 7, 8\n")
+    s, _ = load(conf)
+    assert len(s["bad"].points) == 4
+
+
+def test_a_study_above_its_own_max_points_is_refused(conf):
+    message = refused(conf, "max_points: 2\naxes:\n  vehicle.mass_kg: 240, 250, 260\n")
+    assert "3 points, above the study's max_points: 2" in message, message
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("outputs: everything\naxes: {}\n", "outputs='everything'; expected one of ['summary', 'timeseries', 'cells']"),
+    ("timeseries_dt_s: 1.0\naxes: {}\n", "timeseries_dt_s=1.0: applies to written timeseries"),
+    ("outputs: timeseries\ntimeseries_dt_s: 0.15\naxes: {}\n", "timeseries_dt_s=0.15: expected a whole multiple of sim.output_dt_s=0.1"),
+    ("batch_size: 0\naxes: {}\n", "batch_size=0: expected a whole number >= 1"),
+])
+def test_a_bad_output_or_batch_setting_is_refused_naming_the_key(conf, text, expected):
+    assert expected in refused(conf, text)
