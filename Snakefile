@@ -9,7 +9,6 @@
 # profiles/default/ sets how a run restarts after a kill.
 
 import os
-import re
 import subprocess
 import sys
 

@@ -221,6 +221,26 @@ class Plan:
     def batch_digest(self, study: str, batch: str) -> str:
         return self.planned(study).digests[batch]
 
+    def batch_params(self, study: Optional[str] = None, batch: Optional[str] = None) -> Dict[str, Any]:
+        """A batch job's params as functions (evaluated for the jobs of the DAG only): for the wildcard
+        rule (study and batch None) or for one fixed batch."""
+        def pick(w):
+            return (study or w.study), (batch or w.batch)
+
+        return dict(
+            study=lambda w: pick(w)[0],
+            batch=lambda w: pick(w)[1],
+            points=lambda w: list(self.batches(pick(w)[0])[pick(w)[1]]),
+            digest=lambda w: self.batch_digest(*pick(w)),
+            model=self.model_digest,
+        )
+
+    def summary_studies_pattern(self) -> str:
+        """A wildcard constraint matching the names of the studies of summaries only."""
+        import re
+
+        return "|".join(re.escape(n) for n in self.studies if n not in self.file_studies()) or "(?!)"
+
     # ---- paths -------------------------------------------------------------
 
     @property

@@ -10,33 +10,15 @@ MODEL_DIGEST = model_digest(ROOT)
 PLAN.model_digest = MODEL_DIGEST
 
 
-def _batch_params(study=None, batch=None):
-    """The params of a batch job, for the wildcard rule (study and batch None) or a fixed batch."""
-    def pick(w):
-        return (study or w.study), (batch or w.batch)
-
-    return dict(
-        study=lambda w: pick(w)[0],
-        batch=lambda w: pick(w)[1],
-        points=lambda w: list(PLAN.batches(pick(w)[0])[pick(w)[1]]),
-        digest=lambda w: PLAN.batch_digest(*pick(w)),
-        model=MODEL_DIGEST,
-    )
-
-
-def _one_of(names):
-    return "|".join(re.escape(n) for n in names) or "(?!)"
-
-
 # Studies of summaries only: one file per batch, a wildcard rule.
 rule simulate_batch:
     output:
         batch="results/{study}/batches/{batch}.parquet",
     wildcard_constraints:
-        study=_one_of(n for n in PLAN.studies if n not in PLAN.file_studies()),
+        study=PLAN.summary_studies_pattern(),
         batch=r"all|[0-9a-f]+",
     params:
-        **_batch_params(),
+        **PLAN.batch_params(),
     log:
         "results/logs/simulate_batch/{study}/{batch}.log",
     conda:
@@ -56,7 +38,7 @@ for _study in PLAN.file_studies():
                 batch=batch_path(_study, _batch),
                 points=PLAN.point_files(_study, _batch),
             params:
-                **_batch_params(_study, _batch),
+                **PLAN.batch_params(_study, _batch),
             log:
                 f"results/logs/simulate_batch/{_study}/{_batch}.log",
             conda:

@@ -108,7 +108,7 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     dry = snakemake(work, "-n", *targets, conf=conf).stdout
     changed = planned_jobs(dry)
     assert batch_jobs(dry) == changed["simulate_batch"] == 1   # the new point's batch only; 250 kg is kept
-    assert "results/tiny/batches/7.parquet" in dry
+    assert re.findall(r"output: (results/tiny/batches/\w+\.parquet)$", dry, re.M) == ["results/tiny/batches/7.parquet"]
     assert changed["aggregate_study"] == changed["study_report"] == 1
 
 
@@ -137,7 +137,7 @@ def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
     losses.write_text(losses.read_text() + "gear_ratio: 8.5\n")
     dry = snakemake(work, "-n", target, conf=conf).stdout
     assert batch_jobs(dry) == 1, dry
-    assert "results/motors/batches/b.parquet" in dry and "results/motors/batches/6.parquet" not in dry
+    assert re.findall(r"output: (results/motors/batches/\w+\.parquet)$", dry, re.M) == ["results/motors/batches/b.parquet"]
 
 
 def test_a_dry_run_names_the_config_key_that_changed_since_the_outputs(tmp_path, conf):
