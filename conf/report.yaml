@@ -6,6 +6,10 @@ reference_study: reference     # its one point is the paper's run behind Fig. 1 
 # the columns of the paper's tables for that study are drawn too.
 study_figure:
   columns: [energy_kwh, specific_energy_wh_per_km, soc_final, distance_km, top_speed_kmh, hill_margin]
+  # A paper value beyond a panel's range widens the panel while it stays at most this many
+  # times as tall as our values alone; beyond that the value is marked at the panel's edge
+  # (a triangle, the value written beside it). A flat column of ours always widens.
+  widen_max: 4.0
 
 # Axis titles for summary columns (a column without one is titled by its name).
 labels:

@@ -11,7 +11,7 @@ figure on its data where other library versions change its pixels.
 import math
 import os
 from dataclasses import dataclass
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 import matplotlib
 
@@ -78,8 +78,15 @@ def figure_data(fig, max_points: int) -> pd.DataFrame:
     Reading the artists, not the frames that fed them, records what was drawn
     (after any unit conversion or selection) with no second code path to keep in step.
     """
+    from matplotlib.collections import QuadMesh
+
     rows = []
-    for panel, ax in enumerate(fig.axes):
+    panels = [ax for ax in fig.axes if not hasattr(ax, "_colorbar")]   # a colour bar repeats its panel
+    for panel, ax in enumerate(panels):
+        meshes = [c for c in ax.collections if isinstance(c, QuadMesh)]
+        if meshes:
+            rows += _heatmap_rows(panel, ax, meshes[0])
+            continue
         title = (ax.get_ylabel() or ax.get_title()).replace("\n", " ")
         for k, line in enumerate(ax.get_lines()):
             label = line.get_label()
@@ -91,10 +98,42 @@ def figure_data(fig, max_points: int) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["panel", "panel_title", "series", "point", "x", "y"])
 
 
+def _tick_values(axis) -> Dict[int, Any]:
+    """Tick index -> the value its label shows (a number where it reads as one)."""
+    out = {}
+    for loc, label in zip(axis.get_ticklocs(), axis.get_ticklabels()):
+        text = label.get_text()
+        try:
+            out[int(round(loc))] = float(text)
+        except ValueError:
+            out[int(round(loc))] = text
+    return out
+
+
+def _heatmap_rows(panel: int, ax, mesh) -> List[tuple]:
+    """A heat map's cells: a series per row (named by the y axis and its value), x the column's value.
+
+    The cells sit at index positions; their axis values are read back from the tick labels.
+    """
+    title = ax.get_title().replace("\n", " ")
+    ny, nx = (n - 1 for n in mesh.get_coordinates().shape[:2])
+    values = np.ma.filled(np.ma.asarray(mesh.get_array(), dtype=float), np.nan).reshape(ny, nx)
+    xs, ys = _tick_values(ax.xaxis), _tick_values(ax.yaxis)
+    rows = []
+    for i in range(ny):
+        y = ys.get(i, i)
+        series = f"{ax.get_ylabel()}={format_value(y) if isinstance(y, float) else y}"
+        for j in range(nx):
+            x = xs.get(j, j)
+            rows.append((panel, title, series, j, x if isinstance(x, float) else float(j), values[i, j]))
+    return rows
+
+
 def save(fig, path: str, render: Render) -> None:
     """The figure in the format its extension names, and its plotted data beside it."""
     fmt = os.path.splitext(path)[1].lstrip(".").lower()
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:   # figures laid out by constrained layout keep it
+        fig.tight_layout()
     data = figure_data(fig, render.data_max_points)
     # PDF's and PS's own dates fall back to this when the metadata does not drop them.
     os.environ["SOURCE_DATE_EPOCH"] = str(render.source_date_epoch)
@@ -208,17 +247,6 @@ def paper_marks(published: Dict[str, Any], study: str, axis: Optional[str]) -> D
     return marks
 
 
-def _no_magnified_noise(ax, y: np.ndarray) -> None:
-    """Autoscale would blow a change of 1e-4 up to the full height; show such a column as flat."""
-    y = y[np.isfinite(y)]
-    if len(y) == 0:
-        return
-    scale = max(float(np.abs(y).max()), 1.0)
-    if float(y.max() - y.min()) < 1e-3 * scale:
-        mid = 0.5 * float(y.max() + y.min())
-        ax.set_ylim(mid - 0.05 * scale, mid + 0.05 * scale)
-
-
 def ratio_figure(row: pd.Series, marks: Dict[str, List[tuple]], labels: Dict[str, str], description: str,
                  path: str, render: Render) -> None:
     """A study of one point: each published number it has, as ours / paper (1 = the paper's value)."""
@@ -237,46 +265,249 @@ def ratio_figure(row: pd.Series, marks: Dict[str, List[tuple]], labels: Dict[str
         save(fig, path, render)
 
 
-def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: Dict[str, str],
-                 published: Dict[str, Any], study: str, description: str, path: str, render: Render) -> None:
-    """A panel per column against the first axis, a line per value of the other axes, paper values as crosses."""
-    axis = axes[0] if axes else None
-    marks = paper_marks(published, study, axis)
-    if axis is None:
-        ratio_figure(df.iloc[0], marks, labels, description, path, render)
-        return
+@dataclass(frozen=True)
+class StudyLayout:
+    """How a study's figure is laid out, from its axes and their values alone (no data needed).
+
+    kind: "ratio" (no axes: each published number as ours / paper), "heatmap" (a product of
+    exactly two numeric axes of 3 or more values: one heat map per quantity, x and y the two
+    axes) or "lines" (a panel per quantity against `x`, a line per combination of `groups`).
+    x is the axis with the most values (the first of them on a tie); an axis of one value is
+    never x, nor a group: it is named in the title (`fixed`).
+    """
+
+    kind: str
+    x: Optional[str] = None
+    y: Optional[str] = None
+    groups: Tuple[str, ...] = ()
+    fixed: Tuple[str, ...] = ()
+
+    def caption(self, description: str) -> str:
+        """What the figure shows, for the report's captions."""
+        fixed = f" ({', '.join(f'`{a}`' for a in self.fixed)} at one value throughout)" if self.fixed else ""
+        if self.kind == "ratio":
+            return f"{description}: each published number of this run as ours / paper (1 = the paper's value)."
+        if self.kind == "heatmap":
+            return (f"{description}: a heat map per headline quantity over `{self.x}` (x) and `{self.y}` (y), "
+                    f"each cell one point, its colour bar in the quantity's units{fixed}.")
+        against = f"against `{self.x}`" if self.x else "at its one point"
+        lines = f", a line per value of {', '.join(f'`{g}`' for g in self.groups)}" if self.groups else ""
+        return (f"{description}: headline quantities {against}{lines}{fixed}; crosses mark the paper's values, "
+                "triangles at a panel's edge a paper value beyond its range (the value written beside it).")
+
+
+def _numeric(values: List[Any]) -> bool:
+    return all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+               for v in values)
+
+
+def study_layout(values: Dict[str, List[Any]], mode: str = "product") -> StudyLayout:
+    """The layout of a study's figure; values: axis -> its distinct values, in the study's order."""
+    if not values:
+        return StudyLayout("ratio")
+    varying = sorted((a for a in values if len(values[a]) > 1), key=lambda a: -len(values[a]))  # stable
+    fixed = tuple(a for a in values if len(values[a]) <= 1)
+    if not varying:
+        return StudyLayout("lines", fixed=fixed)
+    x = varying[0]
+    if (mode == "product" and len(varying) == 2 and all(len(values[a]) >= 3 and _numeric(values[a])
+                                                        for a in varying)):
+        return StudyLayout("heatmap", x=x, y=varying[1], fixed=fixed)
+    # zip: the other axes move with x, so each is one line already
+    return StudyLayout("lines", x=x, groups=tuple(varying[1:]) if mode == "product" else (), fixed=fixed)
+
+
+def _distinct(df: pd.DataFrame, axes: List[str]) -> Dict[str, List[Any]]:
+    return {a: list(dict.fromkeys(df[a].tolist())) for a in axes}
+
+
+def _flat(y: np.ndarray) -> bool:
+    scale = max(float(np.abs(y).max()), 1.0)
+    return float(y.max() - y.min()) < 1e-3 * scale
+
+
+def _own_window(y: np.ndarray) -> Tuple[float, float]:
+    """The y range a panel would give our values alone: 5 % margins; a flat column stays flat.
+
+    (Autoscale would blow a change of 1e-4 up to the full height.)
+    """
+    lo, hi = float(y.min()), float(y.max())
+    if _flat(y):
+        scale = max(float(np.abs(y).max()), 1.0)
+        mid = 0.5 * (lo + hi)
+        return mid - 0.05 * scale, mid + 0.05 * scale
+    pad = 0.05 * (hi - lo)
+    return lo - pad, hi + pad
+
+
+def y_limits(ours: np.ndarray, paper: np.ndarray, widen_max: float) -> Tuple[Tuple[float, float], np.ndarray]:
+    """(the panel's y limits, which paper values are off its scale).
+
+    Paper values outside our range widen the panel as long as it stays at most `widen_max`
+    times as tall as ours alone (a flat column of ours has nothing to lose and always widens);
+    beyond that, the panel keeps our range and those paper values are marked at its edge.
+    """
+    ours = ours[np.isfinite(ours)]
+    paper = np.asarray(paper, dtype=float)
+    if len(ours) == 0:
+        ours = paper[np.isfinite(paper)] if np.isfinite(paper).any() else np.array([0.0])
+    lo, hi = _own_window(ours)
+    finite = np.isfinite(paper)
+    outside = finite & ((paper < lo) | (paper > hi))
+    if not outside.any():
+        return (lo, hi), outside
+    wlo, whi = min(lo, float(paper[finite].min())), max(hi, float(paper[finite].max()))
+    pad = 0.05 * (whi - wlo)
+    wlo, whi = min(lo, wlo - pad), max(hi, whi + pad)
+    if _flat(ours) or (whi - wlo) <= widen_max * (hi - lo):
+        return (wlo, whi), np.zeros_like(outside)
+    # headroom for the edge markers and their values on the side(s) they sit
+    h = hi - lo
+    if (paper[outside] > hi).any():
+        hi += 0.22 * h
+    if (paper[outside] < lo).any():
+        lo -= 0.22 * h
+    return (lo, hi), outside
+
+
+OFF_SCALE = "paper, off scale (value written)"
+
+
+def _paper_marks(ax, xs: np.ndarray, ys: np.ndarray, limits: Tuple[float, float], off: np.ndarray) -> None:
+    """The paper's values as crosses; those off the panel's scale as triangles at its edge, value beside."""
+    lo, hi = limits
+    if (~off).any():
+        ax.plot(xs[~off], ys[~off], "x", color=PAPER_COLOR, ms=7, mew=1.6, label="paper", zorder=4)
+    if off.any():
+        h = hi - lo
+        up = ys[off] > hi
+        edge = np.where(up, hi - 0.04 * h, lo + 0.04 * h)
+        for marker, sel in (("^", up), ("v", ~up)):
+            if sel.any():
+                ax.plot(xs[off][sel], edge[sel], marker, color=PAPER_COLOR, ms=6, ls="none",
+                        label=OFF_SCALE, zorder=4)
+        for x, y, e, u in zip(xs[off], ys[off], edge, up):
+            ax.annotate(f"{y:.4g}", (x, e), xytext=(0, -5 if u else 5), textcoords="offset points",
+                        ha="center", va="top" if u else "bottom", fontsize=7, color=PAPER_COLOR)
+
+
+def _figure_legend(fig, grid) -> None:
+    """One legend for the figure, in a strip of its own below the panels: never over data or ticks."""
+    handles: Dict[str, Any] = {}
+    for ax in grid:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    if handles:
+        fig.legend(list(handles.values()), list(handles), loc="outside lower center",
+                   ncol=min(len(handles), 5), fontsize=8)
+
+
+def _axis_ticks(ax, which: str, values: List[Any]) -> None:
+    """Every value of an axis as a tick at its index (heat maps, categorical axes)."""
+    labels = [format_value(v.item() if hasattr(v, "item") else v) for v in values]
+    rotate = which == "x" and (len(values) > 8 or max(len(t) for t in labels) > 6)
+    getattr(ax, f"set_{which}ticks")(range(len(values)), labels, rotation=90 if rotate else 0)
+
+
+def _heatmap_panel(ax, fig, df: pd.DataFrame, layout: StudyLayout, col: str, label: str) -> None:
+    xv, yv = _distinct(df, [layout.x])[layout.x], _distinct(df, [layout.y])[layout.y]
+    xv, yv = sorted(xv), sorted(yv)
+    grid = np.full((len(yv), len(xv)), np.nan)
+    values = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+    for v, x, y in zip(values, df[layout.x], df[layout.y]):
+        grid[yv.index(y), xv.index(x)] = v
+    mesh = ax.pcolormesh(np.arange(len(xv) + 1) - 0.5, np.arange(len(yv) + 1) - 0.5,
+                         np.ma.masked_invalid(grid), cmap="viridis", shading="flat")
+    finite = grid[np.isfinite(grid)]
+    if len(finite) and _flat(finite):   # a flat quantity is one colour, not noise blown up to the full scale
+        lo, hi = _own_window(finite)
+        mesh.set_clim(lo, hi)
+    cbar = fig.colorbar(mesh, ax=ax)
+    cbar.set_label(label, fontsize=8)
+    cbar.ax.tick_params(labelsize=7)
+    ax.set_title(label)
+    ax.set_xlabel(layout.x)
+    ax.set_ylabel(layout.y)
+    ax.grid(False)
+    _axis_ticks(ax, "x", xv)
+    _axis_ticks(ax, "y", yv)
+    if grid.size <= 48:   # each cell's value, in a colour it can be read on
+        lo, hi = mesh.get_clim()
+        for (i, j), v in np.ndenumerate(grid):
+            if np.isfinite(v):
+                dark = (v - lo) / (hi - lo) < 0.55 if hi > lo else True
+                ax.text(j, i, f"{v:.3g}", ha="center", va="center", fontsize=6.5,
+                        color="white" if dark else "black")
+
+
+def draw_study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: Dict[str, str],
+                      published: Dict[str, Any], study: str, description: str, mode: str = "product",
+                      widen_max: float = 4.0):
+    """A study's figure (see StudyLayout), not yet saved; the figure is returned."""
+    layout = study_layout(_distinct(df, axes), mode)
+    marks = paper_marks(published, study, layout.x) if layout.kind == "lines" and layout.x else {}
     wanted = list(dict.fromkeys([*columns, *marks]))
     panels = [c for c in wanted if c in df.columns and pd.to_numeric(df[c], errors="coerce").notna().any()]
-    ncols = 3
+    ncols = min(3, max(1, len(panels)))
     nrows = max(1, math.ceil(len(panels) / ncols))
+    title = description
+    if layout.fixed:
+        title += "\n" + ", ".join(f"{a} = {format_value(df[a].iloc[0])}" for a in layout.fixed)
+    fig, grid = plt.subplots(nrows, ncols, figsize=(max(5.0, 10.0 * ncols / 3), 2.8 * nrows + 0.9), squeeze=False,
+                             layout="constrained")
+    used = list(grid.flat)[:len(panels)]
+    for ax in list(grid.flat)[len(panels):]:
+        ax.remove()
+    if layout.kind == "heatmap":
+        for ax, col in zip(used, panels):
+            _heatmap_panel(ax, fig, df, layout, col, labels.get(col, col))
+        fig.suptitle(title, fontsize=11)
+        return fig
+    if layout.x is None:
+        xs, ticks = np.zeros(len(df)), ["one point"]
+    elif pd.api.types.is_numeric_dtype(df[layout.x]):
+        xs, ticks = df[layout.x].to_numpy(dtype=float), None
+    else:
+        cats = list(dict.fromkeys(df[layout.x]))
+        xs, ticks = np.array([cats.index(v) for v in df[layout.x]], dtype=float), cats
+    groups = (df.groupby(list(layout.groups), sort=False).indices if layout.groups
+              else {None: np.arange(len(df))})
+    colors = (plt.get_cmap("viridis")(np.linspace(0.0, 0.9, len(groups))) if len(groups) > 10
+              else [f"C{k}" for k in range(len(groups))])
+    for ax, col in zip(used, panels):
+        y = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+        for (key, idx), color in zip(groups.items(), colors):
+            idx = idx[np.argsort(xs[idx], kind="stable")]
+            label = "ours" if key is None else ", ".join(
+                f"{k}={format_value(v.item() if hasattr(v, 'item') else v)}"
+                for k, v in zip(layout.groups, np.atleast_1d(key)))
+            ax.plot(xs[idx], y[idx], "o-", ms=4, color=color, label=label)
+        px = np.array([float(x) for x, _ in marks.get(col, [])])
+        py = np.array([float(v) for _, v in marks.get(col, [])])
+        limits, off = y_limits(y, py, widen_max)
+        ax.set_ylim(*limits)
+        if len(px):
+            _paper_marks(ax, px, py, limits, off)
+        ax.set_title(labels.get(col, col))
+        ax.set_xlabel(layout.x or "")
+        if ticks is not None:
+            _axis_ticks(ax, "x", ticks)
+        elif len(set(xs)) <= 12:
+            ax.set_xticks(sorted(set(xs)), [format_value(v) for v in sorted(set(df[layout.x]))])
+    _figure_legend(fig, used)
+    fig.suptitle(title, fontsize=11)
+    return fig
+
+
+def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: Dict[str, str],
+                 published: Dict[str, Any], study: str, description: str, path: str, render: Render,
+                 mode: str = "product", widen_max: float = 4.0) -> None:
+    """A study's figure (see StudyLayout), with its plotted data beside it."""
+    if not axes:
+        ratio_figure(df.iloc[0], paper_marks(published, study, None), labels, description, path, render)
+        return
     with plt.rc_context(STYLE):
-        fig, grid = plt.subplots(nrows, ncols, figsize=(10.0, 2.7 * nrows + 0.5), squeeze=False)
-        if pd.api.types.is_numeric_dtype(df[axis]):
-            xs, ticks = df[axis].to_numpy(dtype=float), None
-        else:
-            cats = list(dict.fromkeys(df[axis]))
-            xs, ticks = np.array([cats.index(v) for v in df[axis]], dtype=float), cats
-        groups = df.groupby(axes[1:], sort=False).indices if len(axes) > 1 else {None: np.arange(len(df))}
-        for i, (ax, col) in enumerate(zip(grid.flat, panels)):
-            y = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
-            for key, idx in groups.items():
-                label = "ours" if key is None else ", ".join(f"{k}={v}" for k, v in zip(axes[1:], np.atleast_1d(key)))
-                ax.plot(xs[idx], y[idx], "o-", ms=4, label=label)
-            if col in marks:
-                ax.plot([float(x) for x, _ in marks[col]], [v for _, v in marks[col]], "x", color=PAPER_COLOR,
-                        ms=7, mew=1.6, label="paper")
-            ax.set_title(labels.get(col, col))
-            _no_magnified_noise(ax, y)
-            ax.set_xlabel(axis)
-            if ticks is not None:
-                ax.set_xticks(range(len(ticks)), ticks)
-            elif len(set(xs)) <= 12:
-                ax.set_xticks(sorted(set(xs)), [format_value(v) for v in sorted(set(df[axis]))])
-            if col in marks or (i == 0 and len(groups) > 1):
-                ax.legend()
-        for ax in list(grid.flat)[len(panels):]:
-            ax.set_visible(False)
-        fig.suptitle(description, fontsize=11)
+        fig = draw_study_figure(df, axes, columns, labels, published, study, description, mode, widen_max)
         save(fig, path, render)
 
 
@@ -303,6 +534,8 @@ if __name__ == "__main__":
 
         published = read_yaml(sm.input.published)
         summary = pd.read_parquet(sm.input.summary)
-        study_figure(summary, sm.params.axes, report_conf["study_figure"]["columns"], report_conf["labels"],
-                     published, sm.wildcards.study, sm.params.description, sm.output.figure, render)
+        options = report_conf["study_figure"]
+        study_figure(summary, sm.params.axes, options["columns"], report_conf["labels"], published,
+                     sm.wildcards.study, sm.params.description, sm.output.figure, render, mode=sm.params.mode,
+                     widen_max=float(options.get("widen_max", 4.0)))
         study_table(summary, sm.params.axes, report_conf["study_table"]["columns"], sm.output.csv, sm.output.md)

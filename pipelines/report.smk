@@ -34,6 +34,7 @@ rule study_report:
     params:
         axes=lambda w: list(PLAN.studies[w.study].axes),
         description=lambda w: PLAN.studies[w.study].description,
+        mode=lambda w: PLAN.studies[w.study].mode,
     log:
         "results/logs/study_report/{study}.log",
     conda:

@@ -114,3 +114,163 @@ def test_figure_data_decimates_a_long_series_keeping_its_last_point():
     plt.close(fig)
     assert len(data) <= 501
     assert data["x"].iloc[-1] == 10000.0 and data["y"].iloc[-1] == 1e8
+
+
+# --------------------------------------------------------------------------
+# study figures for larger studies: heat maps, the x axis, legends, paper values off scale
+
+
+def grid_study():
+    """A product of two numeric axes (5 x 4 values) and a one-value axis."""
+    mass, drag = np.meshgrid([240, 255, 270, 285, 300], [0.5, 0.7, 0.9, 1.1])
+    df = pd.DataFrame({"vehicle.drag_coefficient": drag.ravel(), "motor.gear_ratio": 8,
+                       "vehicle.mass_kg": mass.ravel()})
+    df["energy_kwh"] = 0.1 + 0.0002 * df["vehicle.mass_kg"] + 0.03 * df["vehicle.drag_coefficient"]
+    df["soc_final"] = 1.0 - df["energy_kwh"] / 6.0
+    return df
+
+
+GRID_AXES = ["vehicle.drag_coefficient", "motor.gear_ratio", "vehicle.mass_kg"]
+LABELS = {"energy_kwh": "Energy (kWh)", "soc_final": "Final SOC (-)", "top_speed_kmh": "Top speed (km/h)"}
+
+
+def draw(df, axes, columns, published=None, study="s", mode="product", widen_max=4.0):
+    import matplotlib.pyplot as plt
+
+    with plt.rc_context(figures.STYLE):
+        fig = figures.draw_study_figure(df, axes, columns, LABELS, published or {"tables": {}}, study, "S",
+                                        mode, widen_max)
+        fig.canvas.draw()
+    return fig
+
+
+def panels(fig):
+    return [ax for ax in fig.axes if not hasattr(ax, "_colorbar")]
+
+
+def test_a_grid_of_two_numeric_axes_gets_a_heat_map_per_quantity_with_a_colour_bar_in_its_units():
+    from matplotlib.collections import QuadMesh
+
+    fig = draw(grid_study(), GRID_AXES, ["energy_kwh", "soc_final"])
+    heat = panels(fig)
+    assert len(heat) == 2 and all(any(isinstance(c, QuadMesh) for c in ax.collections) for ax in heat)
+    bars = [ax for ax in fig.axes if hasattr(ax, "_colorbar")]
+    assert sorted(b.get_ylabel() for b in bars) == ["Energy (kWh)", "Final SOC (-)"]
+    # the axis with more values is x; both are labelled by their config keys
+    assert [(ax.get_xlabel(), ax.get_ylabel()) for ax in heat] == [("vehicle.mass_kg", "vehicle.drag_coefficient")] * 2
+    assert [t.get_text() for t in heat[0].get_xticklabels()] == ["240", "255", "270", "285", "300"]
+    assert "motor.gear_ratio = 8" in fig._suptitle.get_text()   # the one-value axis is named, not drawn
+
+
+def test_a_heat_maps_data_hold_every_cell_by_its_row_and_column_values(tmp_path):
+    df = grid_study()
+    figures.study_figure(df, GRID_AXES, ["energy_kwh"], LABELS, {"tables": {}}, "grid", "Grid",
+                         str(tmp_path / "study_grid.png"), RENDER)
+    data = pd.read_csv(tmp_path / "data" / "study_grid.csv")
+    assert len(data) == 20 and set(data["panel_title"]) == {"Energy (kWh)"}
+    cell = data[(data["series"] == "vehicle.drag_coefficient=0.9") & (data["x"] == 285)]
+    want = df[(df["vehicle.drag_coefficient"] == 0.9) & (df["vehicle.mass_kg"] == 285)]["energy_kwh"].iloc[0]
+    assert cell["y"].tolist() == pytest.approx([want], rel=1e-9)
+
+
+def test_a_heat_map_is_byte_identical_when_drawn_twice(tmp_path):
+    for name in ("a", "b"):
+        figures.study_figure(grid_study(), GRID_AXES, ["energy_kwh", "soc_final"], LABELS, {"tables": {}}, "g",
+                             "Grid", str(tmp_path / f"{name}.png"), RENDER)
+    assert (tmp_path / "a.png").read_bytes() == (tmp_path / "b.png").read_bytes()
+    assert (tmp_path / "data" / "a.csv").read_bytes() == (tmp_path / "data" / "b.csv").read_bytes()
+
+
+@pytest.mark.parametrize("values, mode, want", [
+    ({}, "product", ("ratio", None, None, ())),
+    ({"a": [1], "b": [1, 2, 3]}, "product", ("lines", "b", None, ())),
+    ({"a": [1, 2], "b": [1, 2, 3], "c": [7]}, "product", ("lines", "b", None, ("a",))),
+    ({"a": [1, 2, 3], "b": [4, 5, 6, 7]}, "product", ("heatmap", "b", "a", ())),
+    ({"a": [1, 2, 3], "b": ["x", "y", "z"]}, "product", ("lines", "a", None, ("b",))),   # not numeric
+    ({"a": [1, 2, 3], "b": [4, 5, 6, 7]}, "zip", ("lines", "b", None, ())),            # zip: one line
+    ({"a": [1, 2, 3], "b": [4, 5, 6], "c": [1, 2]}, "product", ("lines", "a", None, ("b", "c"))),
+])
+def test_the_layout_takes_the_axis_with_the_most_values_as_x_and_never_one_of_one_value(values, mode, want):
+    layout = figures.study_layout(values, mode)
+    assert (layout.kind, layout.x, layout.y, layout.groups) == want
+    assert layout.x is None or len(values[layout.x]) > 1
+
+
+def test_a_study_whose_first_axis_has_one_value_is_drawn_against_its_longest_axis():
+    df = pd.DataFrame({"motor.gear_ratio": [8] * 6, "vehicle.mass_kg": [240, 270, 300] * 2,
+                       "motor": ["pmsm_8p4kw"] * 3 + ["pmsm_8p4kw_losses"] * 3,
+                       "energy_kwh": [1.0, 1.1, 1.2, 1.3, 1.4, 1.5]})
+    fig = draw(df, ["motor.gear_ratio", "vehicle.mass_kg", "motor"], ["energy_kwh"])
+    (ax,) = panels(fig)
+    assert ax.get_xlabel() == "vehicle.mass_kg"
+    assert [line.get_label() for line in ax.get_lines()] == ["motor=pmsm_8p4kw", "motor=pmsm_8p4kw_losses"]
+    assert [list(line.get_xdata()) for line in ax.get_lines()] == [[240, 270, 300]] * 2
+
+
+def _overlaps(a, b) -> bool:
+    return a.x0 < b.x1 and b.x0 < a.x1 and a.y0 < b.y1 and b.y0 < a.y1
+
+
+@pytest.mark.parametrize("groups", [1, 4, 12])
+def test_the_legend_sits_in_a_strip_of_its_own_clear_of_every_panel_and_its_tick_labels(groups):
+    rows = [{"vehicle.mass_kg": m, "cycle": f"cycle_{g}", "energy_kwh": 0.001 * m + g,
+             "soc_final": 0.5 + 0.01 * g + 0.0001 * m, "top_speed_kmh": 60 + g}
+            for g in range(groups) for m in (240, 255, 270, 285, 300)]
+    published = {"tables": {"t": {"study": "s", "axis": "vehicle.mass_kg", "columns": [{"column": "energy_kwh"}],
+                                  "rows": {240: [0.3], 300: [900.0]}}}}
+    fig = draw(pd.DataFrame(rows), ["vehicle.mass_kg", "cycle"],
+               ["energy_kwh", "soc_final", "top_speed_kmh"], published)
+    renderer = fig.canvas.get_renderer()
+    assert all(ax.get_legend() is None for ax in fig.axes)   # no legend inside a panel
+    (legend,) = fig.legends
+    box = legend.get_window_extent(renderer)
+    for ax in fig.axes:
+        assert not _overlaps(box, ax.get_tightbbox(renderer)), ax.get_title()
+    assert 0 <= box.x0 and box.x1 <= fig.bbox.x1 and 0 <= box.y0   # and inside the figure
+
+
+def test_a_paper_value_far_beyond_a_varying_panel_is_marked_at_its_edge_within_the_limits_with_its_value():
+    df = pd.DataFrame({"motor.gear_ratio": [6, 7, 8, 9, 10], "energy_kwh": [1.50, 1.55, 1.60, 1.66, 1.70]})
+    published = {"tables": {"t4": {"study": "g", "axis": "motor.gear_ratio", "columns": [{"column": "energy_kwh"}],
+                                   "rows": {6: [5.12], 8: [1.61], 10: [0.2]}}}}
+    fig = draw(df, ["motor.gear_ratio"], ["energy_kwh"], published, study="g")
+    (ax,) = panels(fig)
+    lo, hi = ax.get_ylim()
+    assert hi < 2.0   # our range kept: widening to 5.12 would flatten ours
+    lines = {line.get_label(): line for line in ax.get_lines() if line.get_marker() in ("^", "v", "x")}
+    assert list(lines["paper"].get_ydata()) == [1.61]
+    off = [line for line in ax.get_lines() if line.get_label() == figures.OFF_SCALE]
+    assert sorted(float(x) for line in off for x in line.get_xdata()) == [6.0, 10.0]
+    for line in off:
+        assert all(lo < y < hi for y in line.get_ydata())
+    texts = [t.get_text() for t in ax.texts]
+    assert "5.12" in texts and "0.2" in texts
+    # and its value stays clear of our line: the marker sits above (below) every point of ours
+    top = next(line for line in off if line.get_marker() == "^")
+    assert top.get_ydata()[0] > 1.70
+
+
+def test_a_paper_value_beyond_a_flat_panel_widens_it_so_the_value_is_drawn():
+    """The gear study: our energy does not depend on G_r, the paper's 4.5 to 5.1 kWh do."""
+    df = pd.DataFrame({"motor.gear_ratio": [6, 7, 8, 9, 10], "energy_kwh": [1.54] * 5, "soc_final": [0.76] * 5})
+    published = {"tables": {"t4": {"study": "g", "axis": "motor.gear_ratio",
+                                   "columns": [{"column": "energy_kwh"}, {"column": "soc_final"}],
+                                   "rows": {6: [5.12, 0.112], 8: [4.51, 0.217], 10: [4.95, 0.141]}}}}
+    fig = draw(df, ["motor.gear_ratio"], ["energy_kwh", "soc_final"], published, study="g")
+    for ax, ours, want in zip(panels(fig), (1.54, 0.76), ([5.12, 4.51, 4.95], [0.112, 0.217, 0.141])):
+        lo, hi = ax.get_ylim()
+        paper = next(line for line in ax.get_lines() if line.get_label() == "paper")
+        assert list(paper.get_ydata()) == want
+        assert all(lo < y < hi for y in [*want, ours])
+
+
+@pytest.mark.parametrize("ours, paper, widen", [
+    ([1.0, 2.0], [2.5], True),          # just beyond: widen
+    ([1.0, 2.0], [50.0], False),        # far beyond a varying column: off scale
+    ([1.54, 1.54], [5.12], True),       # a flat column always widens
+    ([1.0, 2.0], [1.5], True),          # inside: nothing to do
+])
+def test_y_limits_widen_up_to_widen_max_times_our_range_then_mark_off_scale(ours, paper, widen):
+    (lo, hi), off = figures.y_limits(np.array(ours), np.array(paper), widen_max=4.0)
+    assert (not off.any()) == widen
+    assert all(lo < p < hi for p in paper) == widen
