@@ -18,3 +18,9 @@ tolerance:
   table_cells: {rel: 1.0e-6, abs: 1.0e-12}   # numbers as printed in tables/*.csv
 
 max_listed: 8             # moved cells or series listed per file (the count is always given)
+
+# The studies the baseline covers: README.md has a section for each, the manifest their
+# files. A study of conf/study/ not listed (a user's own) is built and reported all the same,
+# in report/user_studies.md, and the check lists its files as not in the baseline without
+# failing. Change on purpose: python -m pipelines.repro accept --add <study> (or --remove).
+baseline_studies: [reference, gear_ratio, vehicle_mass, battery_config]

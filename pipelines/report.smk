@@ -1,6 +1,23 @@
 # The paper's tables and figures, one table and figure per study, and the report.
 # Each figure's plotted data goes beside it, in report/figures/data/<name>.csv.
 # (Snakemake reruns a job when its own script changes; `code` names a module it imports.)
+#
+# `snakemake --report report.html` shows every figure and table flagged report() below, with
+# its caption (captions/*.rst, Jinja templates filled from the rule's params: the captions of
+# conf/report.yaml, the paper's table titles, each study's description and figure layout).
+
+from pipelines.repro import read_baseline_studies  # noqa: E402
+from pipelines.report import USER_STUDIES, study_caption, study_info, table_title  # noqa: E402
+
+# The studies the committed baseline covers (conf/repro.yaml; absent: every study): README.md
+# has a section for each; the others are in report/user_studies.md, which the check does not compare.
+BASELINE_STUDIES = read_baseline_studies(CONF)
+if BASELINE_STUDIES is None:
+    BASELINE_STUDIES = list(PLAN.studies)
+STUDY_CATEGORY = lambda w: "3. Studies (baseline)" if w.study in BASELINE_STUDIES else "4. Studies outside the baseline"
+
+
+report: "captions/workflow.rst"
 
 
 rule scope_figures:
@@ -9,8 +26,11 @@ rule scope_figures:
         timeseries=f"results/{PLAN.reference}/base/timeseries.parquet",
         report_conf=os.path.join(CONF, "report.yaml"),
     output:
-        figures=[f"report/figures/{name}.png" for name in SCOPE_FIGURES],
+        figures=[report(f"report/figures/{name}.png", caption=f"captions/{name}.rst", category="1. Paper figures")
+                 for name in SCOPE_FIGURES],
         data=[figure_data_path(f"report/figures/{name}.png") for name in SCOPE_FIGURES],
+    params:
+        captions={name: PLAN.report["figures"][name] for name in SCOPE_FIGURES},
     log:
         "results/logs/scope_figures.log",
     conda:
@@ -27,14 +47,17 @@ rule study_report:
         report_conf=os.path.join(CONF, "report.yaml"),
         code=os.path.join(ROOT, "pipelines", "tables.py"),
     output:
-        figure="report/figures/study_{study}.png",
+        figure=report("report/figures/study_{study}.png", caption="captions/study_figure.rst",
+                      category=STUDY_CATEGORY, subcategory="{study}"),
         data=figure_data_path("report/figures/study_{study}.png"),
-        csv="report/tables/study_{study}.csv",
+        csv=report("report/tables/study_{study}.csv", caption="captions/study_table.rst",
+                   category=STUDY_CATEGORY, subcategory="{study}"),
         md="report/tables/study_{study}.md",
     params:
         axes=lambda w: list(PLAN.studies[w.study].axes),
         description=lambda w: PLAN.studies[w.study].description,
         mode=lambda w: PLAN.studies[w.study].mode,
+        caption=lambda w: study_caption(study_info(PLAN.studies[w.study])),
     log:
         "results/logs/study_report/{study}.log",
     conda:
@@ -51,8 +74,11 @@ rule paper_tables:
         published=os.path.join(CONF, "published.yaml"),
     params:
         reference=PLAN.reference,
+        titles={name: table_title(PLAN.published, name) for name in PAPER_TABLES},
     output:
-        **{f"{name}_{ext}": f"report/tables/{name}.{ext}" for name in PAPER_TABLES for ext in ("csv", "md")},
+        **{f"{name}_csv": report(f"report/tables/{name}.csv", caption=f"captions/{name}.rst",
+                                 category="2. Paper tables") for name in PAPER_TABLES},
+        **{f"{name}_md": f"report/tables/{name}.md" for name in PAPER_TABLES},
     log:
         "results/logs/paper_tables.log",
     conda:
@@ -62,7 +88,8 @@ rule paper_tables:
 
 
 rule report:
-    """report/README.md: every table and figure with its caption, the comparison, how to rerun."""
+    """report/README.md: the paper's tables and figures with their captions, the comparison, the baseline's
+    studies, how to rerun; report/user_studies.md: the studies outside the baseline."""
     input:
         tables=[f"report/tables/{name}.md" for name in PAPER_TABLES],
         comparison="report/tables/paper_comparison.csv",
@@ -72,11 +99,12 @@ rule report:
         summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
         report_conf=os.path.join(CONF, "report.yaml"),
     params:
-        studies=lambda w: {n: (s.description, s.scenario, s.mode, list(s.axes), len(s.points))
-                           for n, s in PLAN.studies.items()},
+        studies={n: study_info(s) for n, s in PLAN.studies.items()},
+        baseline=[s for s in PLAN.studies if s in BASELINE_STUDIES],
         scenarios=PLAN.scenarios(),
     output:
-        "report/README.md",
+        readme="report/README.md",
+        user_studies=f"report/{USER_STUDIES}",
     log:
         "results/logs/report.log",
     conda:

@@ -2,6 +2,7 @@
 
     python -m pipelines.repro check     # rebuild from a clean results/, compare with report/
     python -m pipelines.repro accept    # rebuild, make that the new report/ and manifest
+    python -m pipelines.repro accept --add mine   # and make study `mine` part of the baseline
 
 The committed ``report/`` is the reference and ``report/manifest.json`` holds
 the sha256 of each of its files and the environment that built them (Python,
@@ -19,10 +20,19 @@ In the baseline's own environment any difference in bytes fails the check;
 in another (other package versions, another CPU) a file passes when its data
 agree within the stated tolerances, since a renderer update may move pixels
 and another CPU the last bits of a number, but neither may move a result.
+
+The baseline covers the studies of conf/repro.yaml (``baseline_studies``),
+recorded in the manifest. A study of conf/study/ outside it (a user's own) is
+built and reported all the same (``report/user_studies.md``), but its files
+are listed as not in the baseline and never fail the check, nor do they make
+report/ drift from its manifest; ``accept --add <study>`` makes one part of
+the baseline on purpose, ``accept --remove <study>`` takes one out.
 """
 
 import argparse
+import dataclasses
 import difflib
+import re
 import hashlib
 import json
 import math
@@ -41,6 +51,61 @@ from pipelines.plan import figure_data_path
 from pipelines.studies import read_yaml
 
 MANIFEST = "manifest.json"
+USER_STUDIES = "user_studies.md"   # pipelines/report.py: the studies outside the baseline, never compared
+STUDY_NAME = re.compile(r"[A-Za-z0-9_-]+")   # the Snakefile's wildcard constraint
+
+
+def read_baseline_studies(conf_dir: str) -> Optional[List[str]]:
+    """The studies the baseline covers (conf/repro.yaml, baseline_studies); None if the key is absent (all)."""
+    path = os.path.join(conf_dir, "repro.yaml")
+    value = (read_yaml(path) or {}).get("baseline_studies") if os.path.exists(path) else None
+    if value is None:
+        return None
+    if not isinstance(value, list) or not all(isinstance(s, str) and STUDY_NAME.fullmatch(s) for s in value):
+        raise ValueError(f"{path}: baseline_studies={value!r}: expected a list of study names "
+                         "(files of conf/study/ without .yaml)")
+    return list(value)
+
+
+def write_baseline_studies(conf_dir: str, studies: List[str]) -> None:
+    """Set conf/repro.yaml's baseline_studies, keeping every other line (and comment) of the file."""
+    path = os.path.join(conf_dir, "repro.yaml")
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    new = f"baseline_studies: [{', '.join(studies)}]"
+    for i, line in enumerate(lines):
+        if re.match(r"baseline_studies\s*:", line):
+            end = i + 1
+            while end < len(lines) and re.match(r"\s+-\s", lines[end]):   # a block list under the key
+                end += 1
+            comment = re.search(r"\s+#.*$", line)
+            lines[i:end] = [new + (comment.group(0) if comment else "")]
+            break
+    else:
+        lines.append(new)
+    write_text("\n".join(lines) + "\n", path)
+
+
+def study_of(rel: str) -> Optional[str]:
+    """The study a report file belongs to (figures/study_<s>.png, its data, tables/study_<s>.*), or None."""
+    parts = rel.split("/")
+    stem = os.path.splitext(parts[-1])[0]
+    if parts[0] in ("figures", "tables") and stem.startswith("study_") and len(stem) > len("study_"):
+        return stem[len("study_"):]
+    return None
+
+
+def outside(rel: str, covered) -> bool:
+    """Whether a report file is outside a baseline covering the studies `covered`."""
+    study = study_of(rel)
+    return rel == USER_STUDIES or (study is not None and study not in covered)
+
+
+def covered_studies(manifest: Dict) -> List[str]:
+    """The studies a manifest covers; for one written before it said so, those it has files of."""
+    if isinstance(manifest.get("studies"), list):
+        return list(manifest["studies"])
+    return sorted({s for s in map(study_of, manifest["files"]) if s})
 
 
 class UnreadableFile(ValueError):
@@ -59,6 +124,7 @@ class Settings:
     table_tol: Tuple[float, float]
     max_listed: int
     conf_dir: str
+    studies: Optional[Tuple[str, ...]] = None   # conf/repro.yaml baseline_studies (None: every study)
 
     @classmethod
     def load(cls, conf_dir: str = os.path.join(ROOT, "conf"), root: str = ROOT) -> "Settings":
@@ -98,8 +164,10 @@ class Settings:
         if _inside(build, diff) or _inside(diff, build):
             raise ValueError(f"{path}: build={get('build')!r} and diff={get('diff')!r}: expected two folders "
                              "apart (clearing one would delete the other)")
+        studies = read_baseline_studies(conf_dir)
         return cls(baseline, build, diff, tuple(c.get("skip", [])), tol("figure_data"),
-                   tol("table_cells"), int(get("max_listed")), os.path.abspath(conf_dir))
+                   tol("table_cells"), int(get("max_listed")), os.path.abspath(conf_dir),
+                   None if studies is None else tuple(studies))
 
 
 # --------------------------------------------------------------------------
@@ -206,14 +274,19 @@ def read_manifest(report_dir: str) -> Dict:
     return manifest
 
 
-def write_manifest(report_dir: str, skip: Tuple[str, ...]) -> Dict:
+def write_manifest(report_dir: str, skip: Tuple[str, ...], studies: Optional[List[str]] = None) -> Dict:
+    """The manifest of a report folder covering `studies` (default: every study it has files of)."""
+    files = hashes(report_dir, skip)
+    if studies is None:
+        studies = sorted({s for s in map(study_of, files) if s})
     manifest = {
         "about": "sha256 of every table, figure, figure-data file and the report document of this folder, "
-                 "and the environment (packages, CPU) that built them; written by "
+                 "and the environment (packages, CPU) that built them, for the studies it covers; written by "
                  "`python -m pipelines.repro accept`",
         "environment": provenance.environment(),
         "built_from": provenance.code_version(),
-        "files": hashes(report_dir, skip),
+        "studies": list(studies),
+        "files": {rel: h for rel, h in files.items() if not outside(rel, studies)},
     }
     write_text(json.dumps(manifest, indent=1) + "\n", os.path.join(report_dir, MANIFEST))
     return manifest
@@ -348,6 +421,7 @@ class Finding:
     files: List[str]
     details: List[str] = field(default_factory=list)
     fails: bool = True
+    outside: bool = False            # a study the baseline does not cover: listed, never compared
 
 
 @dataclass
@@ -395,12 +469,20 @@ def _data_moves(data: str, old_path: str, new_path: str, settings: Settings) -> 
 def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optional[str] = None) -> Comparison:
     """Every figure and table whose files differ from the manifest, and what moved in its data."""
     manifest = read_manifest(baseline_dir)
+    covered = covered_studies(manifest)
     old, new = manifest["files"], hashes(new_dir, settings.skip)
+    extra: Dict[str, List[str]] = {}
+    for rel in [r for r in new if outside(r, covered) and r not in old]:
+        extra.setdefault(study_of(rel) or "", []).append(rel)
+        del new[rel]
     same_environment = manifest.get("environment") == provenance.environment()
     groups: Dict[str, List[str]] = {}
     for rel in differing(old, new):
         groups.setdefault(artifact(rel)[0], []).append(rel)
-    findings = []
+    findings = [Finding(f"study {s}", files, [
+        f"not in the baseline, not compared: the baseline covers {', '.join(covered) or 'no study'} "
+        f"(conf/repro.yaml baseline_studies); python -m pipelines.repro accept --add {s} makes it part of it"],
+        fails=False, outside=True) for s, files in sorted(extra.items()) if s]
     for name, files in groups.items():
         details, data_moved = [], False
         data = artifact(files[0])[1]
@@ -439,7 +521,7 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: Optio
         for f in findings:   # the report document repeats the tables: it moved if they did
             f.fails |= f.name == "README.md"
     order = {"figure": 0, "table": 1}
-    findings.sort(key=lambda f: (order.get(f.name.split()[0], 2), f.name))
+    findings.sort(key=lambda f: (f.outside, order.get(f.name.split()[0], 2), f.name))
     return Comparison(findings, same_environment, manifest.get("environment", {}), len(old))
 
 
@@ -455,14 +537,20 @@ def summary(c: Comparison, max_listed: int, width: int = 160) -> str:
     for f in c.findings:
         shown = f.details[:max_listed] + ([f"... and {len(f.details) - max_listed} more"]
                                           if len(f.details) > max_listed else [])
-        lines.append(f"{'MOVED' if f.fails else 'same '} {f.name}  [{', '.join(f.files)}]")
+        lines.append(f"{'MOVED' if f.fails else 'extra' if f.outside else 'same '} {f.name}  [{', '.join(f.files)}]")
         lines += [f"        {d if len(d) <= width else d[:width - 3] + '...'}" for d in shown]
     failing = [f.name for f in c.findings if f.fails]
     if failing:
         lines += [f"FAIL: {len(failing)} of the report's figures, tables and documents moved: {', '.join(failing)}",
                   "If the change is deliberate, accept it: python -m pipelines.repro accept"]
-    else:
+    elif any(not f.outside for f in c.findings):
         lines.append("PASS: bytes differ in another environment, every value within tolerance")
+    else:
+        lines.append("PASS: every file of the baseline is byte-identical")
+    outside_ = [f.name.split(" ", 1)[1] for f in c.findings if f.outside]
+    if outside_:
+        lines.append(f"({len(outside_)} stud{'y' if len(outside_) == 1 else 'ies'} outside the baseline, "
+                     f"built but not compared: {', '.join(outside_)})")
     return "\n".join(lines)
 
 
@@ -483,6 +571,12 @@ def last_build(settings: Settings) -> str:
 
 
 def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False) -> Comparison:
+    covered = covered_studies(read_manifest(settings.baseline))
+    if settings.studies is not None and sorted(settings.studies) != sorted(covered):
+        raise RuntimeError(
+            f"{os.path.join(settings.conf_dir, 'repro.yaml')}: baseline_studies={list(settings.studies)}, but "
+            f"{os.path.join(settings.baseline, MANIFEST)} covers {covered}; make the baseline cover them: "
+            "python -m pipelines.repro accept (or accept --add/--remove <study>)")
     stale = baseline_drift(settings)
     if stale:
         raise RuntimeError(
@@ -498,17 +592,67 @@ def check(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool 
 
 
 def baseline_drift(settings: Settings) -> List[str]:
-    """Files of the baseline folder whose bytes no longer match its manifest."""
-    return differing(read_manifest(settings.baseline)["files"], hashes(settings.baseline, settings.skip))
+    """Files of the baseline folder whose bytes no longer match its manifest.
+
+    A run of the workflow in the checkout writes its studies' files into report/ too: those of a
+    study the baseline does not cover (and user_studies.md) are not the baseline's, so not drift.
+    """
+    manifest = read_manifest(settings.baseline)
+    covered = covered_studies(manifest)
+    found = {rel: h for rel, h in hashes(settings.baseline, settings.skip).items()
+             if rel in manifest["files"] or not outside(rel, covered)}
+    return differing(manifest["files"], found)
 
 
-def accept(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False) -> Dict:
-    """The rebuild becomes the baseline: report/ replaced by it, and a new manifest."""
-    new_dir = build(settings, cores, quiet) if rebuild else last_build(settings)
+def baseline_change(settings: Settings, add: List[str], remove: List[str]) -> List[str]:
+    """The baseline's studies once `add` and `remove` are applied (checked against conf/study/)."""
+    if settings.studies is not None:
+        current = list(settings.studies)
+    elif os.path.exists(os.path.join(settings.baseline, MANIFEST)):
+        current = covered_studies(read_manifest(settings.baseline))
+    else:
+        current = []
+    for name in [*add, *remove]:
+        if not STUDY_NAME.fullmatch(name):
+            raise ValueError(f"{name!r}: not a study name (letters, digits, _ and -)")
+    for name in add:
+        if not os.path.isfile(os.path.join(settings.conf_dir, "study", f"{name}.yaml")):
+            raise ValueError(f"--add {name}: no study file {os.path.join(settings.conf_dir, 'study', name + '.yaml')}")
+    for name in remove:
+        if name not in current:
+            raise ValueError(f"--remove {name}: not a study of the baseline ({', '.join(current)})")
+    return [s for s in dict.fromkeys([*current, *add]) if s not in remove]
+
+
+def accept(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool = False,
+           add: Tuple[str, ...] = (), remove: Tuple[str, ...] = ()) -> Dict:
+    """The rebuild becomes the baseline: report/ replaced by it, and a new manifest.
+
+    add / remove: studies the baseline is to cover from now on, or no longer: conf/repro.yaml's
+    baseline_studies is rewritten first (and restored if the rebuild fails), then the rebuild
+    has their README sections and the manifest their files.
+    """
+    repro_yaml = os.path.join(settings.conf_dir, "repro.yaml")
+    if add or remove:
+        if not rebuild:
+            raise ValueError("--add/--remove change what the report holds: they need a rebuild (drop --no-rebuild)")
+        studies = baseline_change(settings, list(add), list(remove))
+        with open(repro_yaml) as fh:
+            before = fh.read()
+        write_baseline_studies(settings.conf_dir, studies)
+        settings = dataclasses.replace(settings, studies=tuple(studies))
+        try:
+            new_dir = build(settings, cores, quiet)
+        except BaseException:
+            write_text(before, repro_yaml)
+            raise
+    else:
+        new_dir = build(settings, cores, quiet) if rebuild else last_build(settings)
+    studies = list(settings.studies) if settings.studies is not None else None
     staged = settings.baseline.rstrip("/") + ".accepting"
     shutil.rmtree(staged, ignore_errors=True)
     shutil.copytree(new_dir, staged)
-    manifest = write_manifest(staged, settings.skip)
+    manifest = write_manifest(staged, settings.skip, studies)
     # Swap by renames, so that an interruption leaves either the old or the new baseline in place.
     old = settings.baseline.rstrip("/") + ".replaced"
     shutil.rmtree(old, ignore_errors=True)
@@ -526,12 +670,21 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--no-rebuild", action="store_true",
                         help="use the last rebuild in the scratch folder instead of building again")
     parser.add_argument("--conf", default=os.path.join(ROOT, "conf"), help="config tree (default: conf/)")
+    parser.add_argument("--add", action="append", default=[], metavar="STUDY",
+                        help="accept: make this study of conf/study/ part of the baseline (repeatable)")
+    parser.add_argument("--remove", action="append", default=[], metavar="STUDY",
+                        help="accept: take this study out of the baseline (repeatable)")
     args = parser.parse_args(argv)
+    if args.command == "check" and (args.add or args.remove):
+        parser.error("--add and --remove go with accept")
     try:
         settings = Settings.load(args.conf)
         if args.command == "accept":
-            manifest = accept(settings, args.cores, rebuild=not args.no_rebuild)
-            print(f"accepted: {len(manifest['files'])} files of {settings.baseline} and its {MANIFEST}; commit them")
+            manifest = accept(settings, args.cores, rebuild=not args.no_rebuild, add=tuple(args.add),
+                              remove=tuple(args.remove))
+            print(f"accepted: {len(manifest['files'])} files of {settings.baseline} and its {MANIFEST}, covering "
+                  f"the studies {', '.join(manifest['studies'])}; commit them"
+                  + (f" and {os.path.join(args.conf, 'repro.yaml')}" if args.add or args.remove else ""))
             return 0
         result = check(settings, args.cores, rebuild=not args.no_rebuild)
     except (RuntimeError, FileNotFoundError, ValueError) as exc:
