@@ -1,7 +1,9 @@
 """The reproducibility check: manifests, what it says moved, and a rebuild of a small paper."""
 
+import dataclasses
 import json
 import os
+import pathlib
 import re
 import shutil
 import subprocess
@@ -274,3 +276,205 @@ def test_a_repro_config_without_a_tolerance_is_refused_naming_the_key(tmp_path):
                                          "tolerance:\n  figure_data: {rel: 1.0e-6, abs: 0}\n")
     with pytest.raises(ValueError, match="repro.yaml: tolerance.table_cells.rel is missing"):
         repro.Settings.load(str(tmp_path))
+
+
+# --------------------------------------------------------------------------
+# users' studies beside the paper's baseline
+
+
+def study_files(folder, study, value="1.0"):
+    """The report files the workflow writes for one study (a table and a figure with its data)."""
+    fig, ax = plt.subplots()
+    ax.plot([1.0, 2.0], [float(value), 2.0], label="ours")
+    figures.save(fig, str(folder / "figures" / f"study_{study}.png"), RENDER)
+    (folder / "tables").mkdir(parents=True, exist_ok=True)
+    (folder / "tables" / f"study_{study}.csv").write_text(f"x,y\n1,{value}\n")
+    (folder / "tables" / f"study_{study}.md").write_text(f"| x | y |\n|---|---|\n| 1 | {value} |\n")
+
+
+@pytest.fixture
+def study_baseline(tmp_path):
+    """A baseline covering study `paper`, accepted with conf/repro.yaml listing it."""
+    folder = tmp_path / "report"
+    tiny_report(folder)
+    study_files(folder, "paper")
+    (folder / "user_studies.md").write_text("None\n")
+    repro.write_manifest(str(folder), ("provenance.md",), ["paper"])
+    return folder
+
+
+def test_the_manifest_records_the_studies_it_covers_and_only_their_files(study_baseline):
+    study_files(study_baseline, "mine")
+    manifest = repro.write_manifest(str(study_baseline), ("provenance.md",), ["paper"])
+    assert manifest["studies"] == ["paper"]
+    assert "tables/study_paper.csv" in manifest["files"] and "figures/study_paper.png" in manifest["files"]
+    assert not any("mine" in f for f in manifest["files"]) and "user_studies.md" not in manifest["files"]
+
+
+def test_a_manifest_from_before_it_named_its_studies_covers_those_it_has_files_of():
+    assert repro.covered_studies({"files": {"figures/study_gear_ratio.png": "", "tables/table4.csv": "",
+                                            "tables/study_reference.md": ""}}) == ["gear_ratio", "reference"]
+
+
+def test_a_study_outside_the_baseline_is_listed_as_such_and_does_not_fail(tmp_path, study_baseline):
+    new = tmp_path / "new"
+    tiny_report(new)
+    study_files(new, "paper")
+    study_files(new, "mine")
+    (new / "user_studies.md").write_text("## mine\n")
+    result = repro.compare(str(study_baseline), str(new), settings(tmp_path))
+    assert result.passed
+    (mine,) = result.findings
+    assert mine.name == "study mine" and mine.outside and not mine.fails
+    assert sorted(mine.files) == ["figures/data/study_mine.csv", "figures/study_mine.png",
+                                  "tables/study_mine.csv", "tables/study_mine.md"]
+    assert "not in the baseline" in mine.details[0] and "accept --add mine" in mine.details[0]
+    text = repro.summary(result, 8)
+    assert "extra study mine" in text and "PASS" in text and "1 study outside the baseline" in text
+
+
+def test_a_baseline_study_missing_from_the_rebuild_still_fails(tmp_path, study_baseline):
+    new = tmp_path / "new"
+    tiny_report(new)
+    result = repro.compare(str(study_baseline), str(new), settings(tmp_path))
+    assert not result.passed
+    assert {f.name for f in result.findings if f.fails} == {"figure study_paper", "table study_paper"}
+
+
+def test_a_users_study_written_into_the_baseline_folder_is_not_drift(tmp_path, study_baseline):
+    s = dataclasses.replace(settings(tmp_path), studies=("paper",))
+    study_files(study_baseline, "mine")            # what a run in the checkout writes
+    (study_baseline / "user_studies.md").write_text("## mine\n")
+    assert repro.baseline_drift(s) == []
+    study_files(study_baseline, "paper", value="9.0")   # a baseline study edited: drift
+    assert "tables/study_paper.csv" in repro.baseline_drift(s)
+
+
+def test_a_check_whose_conf_lists_other_studies_than_the_baseline_covers_says_to_accept(tmp_path, study_baseline):
+    s = dataclasses.replace(settings(tmp_path), studies=("paper", "mine"))
+    with pytest.raises(RuntimeError, match=r"baseline_studies=\['paper', 'mine'\], but .* covers \['paper'\]"):
+        repro.check(s, rebuild=False)
+
+
+def test_baseline_studies_are_rewritten_in_place_keeping_the_rest_of_repro_yaml(tmp_path):
+    conf = repro_conf(tmp_path)
+    before = (conf / "repro.yaml").read_text()
+    repro.write_baseline_studies(str(conf), ["reference", "gear_ratio", "mine"])
+    after = (conf / "repro.yaml").read_text()
+    assert repro.read_baseline_studies(str(conf)) == ["reference", "gear_ratio", "mine"]
+    assert [l for l in before.splitlines() if not l.startswith("baseline_studies")] == \
+        [l for l in after.splitlines() if not l.startswith("baseline_studies")]
+
+
+def test_accept_add_refuses_a_study_without_a_study_file(tmp_path):
+    conf = repro_conf(tmp_path)
+    (conf / "study").mkdir()
+    s = repro.Settings.load(str(conf), root=str(tmp_path))
+    with pytest.raises(ValueError, match="--add nosuch: no study file"):
+        repro.accept(s, add=("nosuch",))
+    with pytest.raises(ValueError, match="need a rebuild"):
+        repro.accept(s, rebuild=False, add=("reference",))
+
+
+def test_clean_deletes_a_users_study_outputs_and_nothing_else_and_refuses_a_baseline_study(tmp_path):
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)   # the project's baseline_studies
+    work = tmp_path / "work"
+    for study in ("mine", "mine2", "gear_ratio"):
+        (work / "results" / study / "p=1").mkdir(parents=True)
+        (work / "results" / study / "summary.parquet").write_text("x")
+        (work / "results" / "logs" / "simulate_point" / study).mkdir(parents=True)
+        (work / "results" / "logs" / "study_report").mkdir(parents=True, exist_ok=True)
+        (work / "results" / "logs" / "study_report" / f"{study}.log").write_text("log")
+        (work / "report" / "tables").mkdir(parents=True, exist_ok=True)
+        study_files(work / "report", study)
+    assert clean.main(["mine", "-d", str(work), "--conf", str(conf)]) == 0
+    assert not (work / "results" / "mine").exists()
+    assert not (work / "results" / "logs" / "simulate_point" / "mine").exists()
+    assert not (work / "results" / "logs" / "study_report" / "mine.log").exists()
+    assert not list((work / "report").rglob("study_mine.*"))
+    assert len(list((work / "report").rglob("study_mine2.*"))) == 4 and (work / "results" / "mine2").exists()
+    with pytest.raises(ValueError, match="gear_ratio: a study of the baseline"):
+        clean.clean("gear_ratio", str(work), str(conf))
+    assert (work / "results" / "gear_ratio").exists()
+    assert clean.clean("gear_ratio", str(work), str(conf), force=True)
+    assert not (work / "results" / "gear_ratio").exists()
+    with pytest.raises(ValueError, match="not a study name"):
+        clean.clean("../conf", str(work), str(conf))
+
+
+@pytest.fixture
+def small_conf(tmp_path):
+    """conf/ with the paper's studies cut to one point each and every scenario to 20 s: the same DAG, quickly."""
+    conf = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), conf)
+    for path in (conf / "scenario").glob("*.yaml"):
+        path.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 20.0", path.read_text()))
+    for name, axis in (("gear_ratio", "motor.gear_ratio: 8"), ("vehicle_mass", "vehicle.mass_kg: 270"),
+                       ("battery_config", "battery.modules_in_series: 5")):
+        path = conf / "study" / f"{name}.yaml"
+        path.write_text(re.sub(r"axes:\n.*", f"axes:\n  {axis}\n", path.read_text(), flags=re.S))
+    return conf
+
+
+MINE = """description: "A user's own grid"
+scenario: reference
+mode: product
+axes:
+  vehicle.mass_kg: 250, 290
+  vehicle.drag_coefficient: 0.6, 0.8
+"""
+
+
+def snakemake_in(workdir, conf):
+    """The workflow run in a working directory, as a user runs it in the checkout (incremental)."""
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-s", os.path.join(ROOT, "Snakefile"), "-d", str(workdir),
+                          "--cores", "2", "--config", f"conf={conf}"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+
+
+def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then_added_on_purpose(tmp_path,
+                                                                                                  small_conf):
+    """Two clean builds (accept, accept --add); the user's runs in between are incremental, in the scratch build."""
+    from pipelines import clean
+
+    s = repro.Settings.load(str(small_conf), root=str(tmp_path))
+    repro.accept(s, quiet=True)
+    baseline, build = tmp_path / "report", pathlib.Path(s.build)
+    readme = (baseline / "README.md").read_text()
+
+    # added: built and reported beside the baseline, which does not move
+    (small_conf / "study" / "mine.yaml").write_text(MINE)
+    snakemake_in(build, small_conf)
+    result = repro.check(s, rebuild=False)
+    assert result.passed, repro.summary(result, 8)
+    assert [f.name for f in result.findings] == ["study mine"] and result.findings[0].outside
+    assert "## mine: A user's own grid" in (build / "report" / "user_studies.md").read_text()
+    assert (build / "report" / "README.md").read_text() == readme
+    assert "mine" not in readme
+    # what a run in the checkout writes into report/: not drift, the check still passes
+    for rel in ["user_studies.md", *result.findings[0].files]:
+        shutil.copy(build / "report" / rel, baseline / rel)
+    assert repro.check(s, rebuild=False).passed
+
+    # removed: study file deleted, its outputs cleaned; the next run drops it from user_studies.md
+    os.remove(small_conf / "study" / "mine.yaml")
+    for workdir in (tmp_path, build):
+        assert clean.main(["mine", "-d", str(workdir), "--conf", str(small_conf)]) == 0
+    assert not list(baseline.rglob("study_mine*")) and not (build / "results" / "mine").exists()
+    snakemake_in(build, small_conf)
+    result = repro.check(s, rebuild=False)
+    assert result.passed and result.findings == [], repro.summary(result, 8)
+    assert "None: every study" in (build / "report" / "user_studies.md").read_text()
+
+    # added to the baseline on purpose: conf/repro.yaml lists it, the manifest covers its files, README has it
+    (small_conf / "study" / "mine.yaml").write_text(MINE)
+    manifest = repro.accept(s, quiet=True, add=("mine",))
+    assert repro.read_baseline_studies(str(small_conf))[-1] == "mine"
+    assert "mine" in manifest["studies"] and "figures/study_mine.png" in manifest["files"]
+    assert "### mine: A user's own grid" in (baseline / "README.md").read_text()
+    assert "None: every study" in (baseline / "user_studies.md").read_text()
+    s = repro.Settings.load(str(small_conf), root=str(tmp_path))
+    again = repro.check(s, rebuild=False)
+    assert again.passed and again.findings == [], repro.summary(again, 8)
