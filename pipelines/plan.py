@@ -153,3 +153,14 @@ class Plan:
     def axes(self, study: str) -> Dict[str, Dict[str, Any]]:
         """Point id -> axis values, for a study's summary table."""
         return {p.id: dict(p.values) for p in self.studies[study].points}
+
+    # ---- sampled and sensitivity studies (pipelines/designs.py) --------------
+
+    @property
+    def reported(self) -> Dict[str, Study]:
+        """The studies of the paper rebuild (rule all, report/); `in_report: false` ones run when named."""
+        return {n: s for n, s in self.studies.items() if s.in_report}
+
+    def sensitivity_studies(self, reported_only: bool = False) -> List[str]:
+        pool = self.reported if reported_only else self.studies
+        return [n for n, s in pool.items() if s.design is not None and s.design.method is not None]

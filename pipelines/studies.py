@@ -27,7 +27,7 @@ import collections
 import itertools
 import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
 import yaml
@@ -75,6 +75,14 @@ class Study:
     mode: str
     axes: Dict[str, List[Any]]
     points: Tuple[Point, ...]
+    # A sampled design and the fixed overrides of every point (pipelines/designs.py).
+    fixed: Dict[str, Any] = field(default_factory=dict)
+    design: Optional[Any] = None   # designs.Design; None for a grid (product, zip)
+    in_report: bool = True         # false: out of rule all, built when its files are named
+
+    def section(self, key: str) -> str:
+        """The study file's section that sets `key`, for error messages: fixed, bounds or axes."""
+        return "fixed" if key in self.fixed else "bounds" if self.design is not None else "axes"
 
 
 # --------------------------------------------------------------------------
@@ -241,20 +249,21 @@ def read_study(path: str, conf_dir: str) -> Study:
     shown = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
     doc = read_study_yaml(path, shown)
     path = shown
+    from pipelines import designs  # sampled modes, fixed and sensitivity; it imports this module
     if not _NAME.match(name):
         raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
     if not isinstance(doc, dict):
         raise StudyError(f"{path}: expected a mapping with keys {list(STUDY_KEYS)}")
-    unknown = [k for k in doc if k not in STUDY_KEYS]
+    unknown = [k for k in doc if k not in STUDY_KEYS + designs.KEYS]
     if unknown:
-        raise StudyError(f"{path}: unknown key {unknown[0]!r}; expected one of {list(STUDY_KEYS)}")
+        raise StudyError(f"{path}: unknown key {unknown[0]!r}; expected one of {list(STUDY_KEYS + designs.KEYS)}")
     scenario = doc.get("scenario", "reference")
     scenarios = available(conf_dir, "scenario")
     if scenario not in scenarios:
         raise StudyError(f"{path}: scenario={scenario!r} is not in conf/scenario/; expected one of {scenarios}")
-    mode = doc.get("mode", "product")
-    if mode not in MODES:
-        raise StudyError(f"{path}: mode={mode!r}; expected one of {list(MODES)}")
+    mode = doc.get("mode", designs.default_mode(doc))
+    if mode not in MODES + designs.MODES:
+        raise StudyError(f"{path}: mode={mode!r}; expected one of {list(MODES + designs.MODES)}")
     axes_raw = doc.get("axes") or {}
     if not isinstance(axes_raw, dict):
         raise StudyError(f"{path}: axes={axes_raw!r}; expected a mapping of config key to values")
@@ -263,10 +272,14 @@ def read_study(path: str, conf_dir: str) -> Study:
         raise StudyError(f"{path}: description is a {type(description).__name__}; expected text")
     if "${" in description:
         raise StudyError(f"{path}: description={description[:80]!r}: expected literal text (no ${{...}} interpolation)")
-    for key in axes_raw:
-        check_key(path, str(key))
-    axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
-    points = expand(axes, mode, path)
+    sampled = designs.read(path, doc, mode, conf_dir)
+    if sampled.design is not None:
+        axes, points = sampled.axes, list(sampled.points)
+    else:
+        for key in axes_raw:
+            check_key(path, str(key))
+        axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
+        points = expand(axes, mode, path)
     check_names(name, path, points)
     return Study(
         name=name,
@@ -276,6 +289,9 @@ def read_study(path: str, conf_dir: str) -> Study:
         mode=mode,
         axes=axes,
         points=tuple(points),
+        fixed=sampled.fixed,
+        design=sampled.design,
+        in_report=sampled.in_report,
     )
 
 
@@ -317,13 +333,13 @@ class Resolver:
         from model.config import ConfigError, to_config
 
         groups, scalars = [], []
-        for key, value in point.values.items():
+        for key, value in {**study.fixed, **point.values}.items():   # fixed: every point, not in its id
             (groups if self.is_group(key) else scalars).append((key, value))
         for key, value in groups:
             options = available(self.conf_dir, key.replace(".", "/"))
             if format_value(value) not in options:
                 raise StudyError(
-                    f"{study.path}: axes.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
+                    f"{study.path}: {study.section(key)}.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
                     f"expected one of {options}"
                 )
         overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
@@ -338,31 +354,31 @@ class Resolver:
         try:
             to_config(cfg)
         except ConfigError as exc:
-            keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
+            keys = ", ".join(f"{study.section(k)}.{k}" for k in {**study.fixed, **point.values}) or "scenario"
             raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
         check_cycle_file(study, point, cfg)
         return cfg
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
-        node, path = cfg, []
+        node, path, axes = cfg, [], study.section(key)
         for part in key.split("."):
             where = ".".join(path)
             if not OmegaConf.is_dict(node):
-                raise StudyError(f"{study.path}: axes.{key}: not a config key; {where} is a value without key {part!r}")
+                raise StudyError(f"{study.path}: {axes}.{key}: not a config key; {where} is a value without key {part!r}")
             if part not in node:
                 known = [f"{where}.{k}" if where else k for k in sorted(node.keys())]
                 raise StudyError(
-                    f"{study.path}: axes.{key}: not a config key; expected one of {known}"
+                    f"{study.path}: {axes}.{key}: not a config key; expected one of {known}"
                     + ("" if path else " or a config group")
                 )
             node, path = node[part], path + [part]
         if OmegaConf.is_dict(node):
-            raise StudyError(f"{study.path}: axes.{key}: is a section of the config, not a value; name a key inside it")
+            raise StudyError(f"{study.path}: {axes}.{key}: is a section of the config, not a value; name a key inside it")
         try:
             OmegaConf.update(cfg, key, value, merge=False)
         except Exception as exc:
             msg = str(exc).splitlines()[0]
-            raise StudyError(f"{study.path}: axes.{key}={value!r}: wrong type ({msg})") from None
+            raise StudyError(f"{study.path}: {axes}.{key}={value!r}: wrong type ({msg})") from None
 
     def yaml(self, study: Study, point: Point) -> str:
         return OmegaConf.to_yaml(self.config(study, point), resolve=True)
@@ -375,7 +391,8 @@ def check_cycle_file(study: Study, point: Point, cfg) -> None:
     source, path = cfg.cycle.source, cfg.cycle.path
     if source not in ("csv", "mat") or os.path.exists(_resolve(path)):
         return
-    key = "axes.cycle.path" if "cycle.path" in point.values else "cycle.path"
+    key = f"{study.section('cycle.path')}.cycle.path" if "cycle.path" in {**study.fixed, **point.values} \
+        else "cycle.path"
     raise StudyError(
         f"{study.path}: point {point.id}: {key}={path!r} (cycle.source={source}): no such file; expected a "
         f"path that is absolute, relative to the working directory ({os.getcwd()}) or to the project root ({ROOT})"

@@ -1,0 +1,383 @@
+"""Sampled studies: space-filling designs, SALib's sensitivity samplers, and fixed overrides.
+
+A grid (``mode: product``) grows as the product of its axes; a sampled design
+spreads ``n`` points over the box of ``bounds`` instead::
+
+    mode: lhs                  # lhs | sobol | halton (scipy.stats.qmc), or sensitivity (below)
+    n: 32                      # points of the design (sobol: a power of two)
+    seed: 7                    # the same seed and n give the same points, run after run
+    bounds:                    # per axis [low, high]: a config key with a numeric value
+      vehicle.mass_kg: [240, 300]
+      motor.gear_ratio: [6, 10]
+    integer: [battery.modules_in_series]   # optional: axes sampled as whole numbers
+    fixed:                     # optional, every mode: config overrides for every point, not in the ids
+      motor: pmsm_8p4kw_losses
+
+A sensitivity study lets SALib place the points, so that its estimators can
+read the results back (pipelines/sensitivity.py)::
+
+    sensitivity:
+      method: sobol            # sobol (Saltelli/Sobol' indices) or morris (elementary effects)
+      n: 32                    # sobol: N, a power of two, N x (axes + 2) points; morris: N trajectories, N x (axes + 1)
+      seed: 1                  # at least 1: SALib's Sobol' analyzer takes a seed of 0 for "no seed"
+      outputs: [energy_kwh]    # columns of results/<study>/summary.parquet to analyse
+      levels: 4                # morris only: the grid levels of a trajectory
+    bounds: ...
+
+A sampled point's id is its index in the design, ``i=0042``, zero-padded to
+the design's size, so ids stay short and sort in design order whatever the
+axes; its values are the axis columns of the study's summary table.
+
+Sampled values are rounded to 6 significant digits of their axis' width (the
+range divided into a million steps): far finer than any effect, and the
+resolved config (a Snakemake param, so the trigger of a rerun) reads
+``mass_kg: 262.7134`` rather than 17 digits whose last bits might depend on the
+platform. An integer axis maps the unit interval onto low..high in equal parts,
+so each whole number is equally likely, and its values stay ints.
+
+This module is imported by pipelines/studies.py when it reads a study file; it
+imports studies as a module (not its names) so that either can be imported first.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+from pipelines import studies
+
+# Study-file keys this module reads (pipelines/studies.py accepts them beside its own).
+KEYS = ("n", "seed", "bounds", "integer", "fixed", "sensitivity", "in_report")
+DESIGN_MODES = ("lhs", "sobol", "halton")
+SENSITIVITY_MODE = "sensitivity"
+MODES = (*DESIGN_MODES, SENSITIVITY_MODE)
+METHODS = ("sobol", "morris")
+SENSITIVITY_KEYS = ("method", "n", "seed", "outputs", "levels")
+POINT_KEY = "i"            # a sampled point's id: i=0042
+MIN_ID_DIGITS = 4
+# Parsing a study plans all its points at once; a mistyped n must not hang the workflow's start.
+MAX_SAMPLED_POINTS = 10_000
+SIGNIFICANT_DIGITS = 6
+MORRIS_LEVELS = 4          # SALib's default: levels of the Morris grid
+
+
+@dataclass(frozen=True)
+class Bound:
+    key: str
+    low: float
+    high: float
+    integer: bool = False
+
+
+@dataclass(frozen=True)
+class Design:
+    """How a sampled study places its points; plain values, so a rule can get it as a param."""
+
+    mode: str                       # lhs | sobol | halton | sensitivity
+    n: int
+    seed: int
+    bounds: Tuple[Bound, ...]
+    method: Optional[str] = None    # sensitivity: sobol | morris
+    outputs: Tuple[str, ...] = ()
+    levels: int = MORRIS_LEVELS
+
+    @property
+    def keys(self) -> List[str]:
+        return [b.key for b in self.bounds]
+
+    def as_params(self) -> Dict[str, Any]:
+        """The design as plain data (a Snakemake param: a changed design reruns the analysis)."""
+        return {"mode": self.mode, "n": self.n, "seed": self.seed, "method": self.method,
+                "outputs": list(self.outputs), "levels": self.levels,
+                "bounds": [[b.key, b.low, b.high, b.integer] for b in self.bounds]}
+
+    @classmethod
+    def from_params(cls, p: Dict[str, Any]) -> "Design":
+        return cls(mode=p["mode"], n=int(p["n"]), seed=int(p["seed"]), method=p["method"],
+                   outputs=tuple(p["outputs"]), levels=int(p["levels"]),
+                   bounds=tuple(Bound(k, lo, hi, bool(i)) for k, lo, hi, i in p["bounds"]))
+
+
+@dataclass(frozen=True)
+class Sampled:
+    """What read() gives pipelines/studies.py: the design (None for a grid), its points and the fixed block."""
+
+    design: Optional[Design]
+    points: Tuple["studies.Point", ...] = ()
+    axes: Dict[str, List[Any]] = field(default_factory=dict)
+    fixed: Dict[str, Any] = field(default_factory=dict)
+    in_report: bool = True
+
+
+# --------------------------------------------------------------------------
+# reading a study file
+
+
+def default_mode(doc: Dict[str, Any]) -> str:
+    """A study with a sensitivity block is a sensitivity study unless it says otherwise (and is refused)."""
+    return SENSITIVITY_MODE if "sensitivity" in doc else "product"
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _whole(path: str, where: str, value: Any, lowest: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < lowest:
+        raise studies.StudyError(f"{path}: {where}={value!r}; expected a whole number >= {lowest}")
+    return value
+
+
+def _seed(path: str, where: str, value: Any, lowest: int, why: str = "") -> int:
+    if value is None:
+        raise studies.StudyError(f"{path}: {where} is missing; expected a whole number >= {lowest} (a sampled "
+                                 "design without a seed would place other points on every run)")
+    if isinstance(value, bool) or not isinstance(value, int) or value < lowest:
+        raise studies.StudyError(f"{path}: {where}={value!r}; expected a whole number >= {lowest}{why}")
+    return value
+
+
+def _power_of_two(path: str, where: str, n: int) -> None:
+    """Sobol' points balance only in blocks of 2^m: any other n loses the design's properties."""
+    if n & (n - 1):
+        below, above = 1 << (n.bit_length() - 1), 1 << n.bit_length()
+        raise studies.StudyError(f"{path}: {where}={n}: a Sobol' sequence is balanced only in powers of two; "
+                                 f"expected e.g. {below} or {above}")
+
+
+def _check_key(path: str, section: str, key: str) -> None:
+    """studies.check_key, its message naming the section the key is in (it says axes.<key>)."""
+    try:
+        studies.check_key(path, key)
+    except studies.StudyError as exc:
+        raise studies.StudyError(str(exc).replace(f"{path}: axes.", f"{path}: {section}.", 1)) from None
+
+
+def read_fixed(path: str, doc: Dict[str, Any], axis_keys: List[str]) -> Dict[str, Any]:
+    """The fixed block: config key (or group) -> one literal value, for every point."""
+    raw = doc.get("fixed")
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise studies.StudyError(f"{path}: fixed={raw!r}; expected a mapping of config key to one value")
+    fixed = {}
+    for key, value in raw.items():
+        key = str(key)
+        _check_key(path, "fixed", key)
+        where = f"{path}: fixed.{key}"
+        if key == "scenario":
+            raise studies.StudyError(f"{where}: the scenario is the study's own key; expected `scenario: {value}` "
+                                     "at the top of the file")
+        if key in axis_keys:
+            raise studies.StudyError(f"{where}: {key} is also an axis of the study; expected a key either "
+                                     "fixed or varied, not both")
+        if isinstance(value, (list, dict)) or value is None:
+            raise studies.StudyError(f"{where}={value!r}: expected one scalar value for every point")
+        studies.check_value(where, value)
+        fixed[key] = value
+    return fixed
+
+
+def read_bounds(path: str, doc: Dict[str, Any], conf_dir: Optional[str] = None) -> Tuple[Bound, ...]:
+    raw = doc.get("bounds")
+    if not raw:
+        raise studies.StudyError(f"{path}: bounds is missing; a sampled study needs [low, high] per axis, e.g. "
+                                 "bounds: {vehicle.mass_kg: [240, 300]}")
+    if not isinstance(raw, dict):
+        raise studies.StudyError(f"{path}: bounds={raw!r}; expected a mapping of config key to [low, high]")
+    integer = doc.get("integer") or []
+    if not isinstance(integer, list) or any(str(k) not in map(str, raw) for k in integer):
+        raise studies.StudyError(f"{path}: integer={integer!r}; expected a list of keys of bounds "
+                                 f"({[str(k) for k in raw]})")
+    out = []
+    for key, pair in raw.items():
+        key = str(key)
+        _check_key(path, "bounds", key)
+        where = f"{path}: bounds.{key}"
+        if conf_dir and os.path.isdir(os.path.join(conf_dir, key.replace(".", "/"))):
+            raise studies.StudyError(f"{where}: {key} is a config group (files of conf/{key.replace('.', '/')}/); "
+                                     "a sampled axis is a numeric config key, a group goes on a grid study's axes")
+        if not isinstance(pair, list) or len(pair) != 2:
+            raise studies.StudyError(f"{where}={pair!r}; expected [low, high]")
+        low, high = pair
+        for name, v in (("low", low), ("high", high)):
+            if not _is_number(v):
+                raise studies.StudyError(f"{where}: {name}={v!r}; expected a number (a sampled axis is numeric: "
+                                         "a config group or a text value goes on a grid study's axes)")
+        if not low < high:
+            raise studies.StudyError(f"{where}=[{low}, {high}]: expected low < high")
+        is_int = key in map(str, integer)
+        if is_int and not (float(low).is_integer() and float(high).is_integer()):
+            raise studies.StudyError(f"{where}=[{low}, {high}]: an integer axis needs whole-number bounds")
+        out.append(Bound(key, int(low) if is_int else float(low), int(high) if is_int else float(high), is_int))
+    return tuple(out)
+
+
+def read_sensitivity(path: str, doc: Dict[str, Any]) -> Dict[str, Any]:
+    raw = doc.get("sensitivity")
+    if not isinstance(raw, dict):
+        raise studies.StudyError(f"{path}: sensitivity={raw!r}; expected a mapping with keys {list(SENSITIVITY_KEYS)}")
+    unknown = [k for k in raw if k not in SENSITIVITY_KEYS]
+    if unknown:
+        raise studies.StudyError(f"{path}: sensitivity.{unknown[0]}: unknown key; expected one of "
+                                 f"{list(SENSITIVITY_KEYS)}")
+    method = raw.get("method")
+    if method not in METHODS:
+        raise studies.StudyError(f"{path}: sensitivity.method={method!r}; expected one of {list(METHODS)}")
+    outputs = raw.get("outputs")
+    if not isinstance(outputs, list) or not outputs or not all(isinstance(o, str) and o for o in outputs):
+        raise studies.StudyError(f"{path}: sensitivity.outputs={outputs!r}; expected a list of summary columns, "
+                                 "e.g. [energy_kwh, specific_energy_wh_per_km]")
+    if len(set(outputs)) != len(outputs):
+        raise studies.StudyError(f"{path}: sensitivity.outputs={outputs!r}: a column named twice")
+    levels = raw.get("levels", MORRIS_LEVELS)
+    if "levels" in raw and method != "morris":
+        raise studies.StudyError(f"{path}: sensitivity.levels: only method morris has levels")
+    # seed 0 is refused: SALib's sobol.analyze reads `if seed:` and then bootstraps unseeded.
+    return {"method": method, "outputs": tuple(outputs),
+            "n": _whole(path, "sensitivity.n", raw.get("n"), 2),
+            "seed": _seed(path, "sensitivity.seed", raw.get("seed"), 1,
+                          " (SALib takes a seed of 0 as no seed, and its confidence intervals would differ "
+                          "run to run)"),
+            "levels": _whole(path, "sensitivity.levels", levels, 2)}
+
+
+def read_in_report(path: str, doc: Dict[str, Any]) -> bool:
+    """`in_report: false` keeps a study out of the paper rebuild (rule all); it runs when its files are named."""
+    value = doc.get("in_report", True)
+    if not isinstance(value, bool):
+        raise studies.StudyError(f"{path}: in_report={value!r}; expected true or false")
+    return value
+
+
+def read(path: str, doc: Dict[str, Any], mode: str, conf_dir: Optional[str] = None) -> Sampled:
+    """The sampled part of a study file, checked; for a grid mode only its fixed block (and refusals)."""
+    in_report = read_in_report(path, doc)
+    axis_keys = [str(k) for k in (doc.get("axes") or {})] if isinstance(doc.get("axes") or {}, dict) else []
+    if mode not in MODES:
+        for key in ("bounds", "integer", "n", "seed", "sensitivity"):
+            if key in doc:
+                hint = ("a sensitivity study has no mode key (or mode: sensitivity)" if key == "sensitivity"
+                        else f"a sampled mode ({', '.join(DESIGN_MODES)}) or values on axes")
+                raise studies.StudyError(f"{path}: {key}: mode {mode} is a grid of its axes' values; expected "
+                                         f"{hint}")
+        return Sampled(design=None, fixed=read_fixed(path, doc, axis_keys), in_report=in_report)
+    if doc.get("axes"):
+        raise studies.StudyError(f"{path}: axes: mode {mode} samples its axes from bounds; expected "
+                                 "bounds: {key: [low, high]} and no axes")
+    bounds = read_bounds(path, doc, conf_dir)
+    if mode == SENSITIVITY_MODE:
+        if "sensitivity" not in doc:
+            raise studies.StudyError(f"{path}: mode sensitivity needs a sensitivity block (method, n, seed, outputs)")
+        for key in ("n", "seed"):
+            if key in doc:
+                raise studies.StudyError(f"{path}: {key}: a sensitivity study's {key} goes in its block, "
+                                         f"sensitivity.{key}")
+        s = read_sensitivity(path, doc)
+        if s["method"] == "sobol":
+            _power_of_two(path, "sensitivity.n", s["n"])
+        design = Design(mode=mode, n=s["n"], seed=s["seed"], bounds=bounds, method=s["method"],
+                        outputs=s["outputs"], levels=s["levels"])
+    else:
+        if "sensitivity" in doc:
+            raise studies.StudyError(f"{path}: sensitivity: mode {mode} is a plain design; expected no mode key "
+                                     "(or mode: sensitivity) for a sensitivity study")
+        n = _whole(path, "n", doc.get("n"), 2) if "n" in doc else None
+        if n is None:
+            raise studies.StudyError(f"{path}: n is missing; mode {mode} needs the number of points, n >= 2")
+        if mode == "sobol":
+            _power_of_two(path, "n", n)
+        design = Design(mode=mode, n=n, seed=_seed(path, "seed", doc.get("seed"), 0), bounds=bounds)
+    count = point_count(design)
+    if count > MAX_SAMPLED_POINTS:
+        raise studies.StudyError(f"{path}: {count} points; expected at most {MAX_SAMPLED_POINTS} for a sampled study")
+    points, axes = design_points(design)
+    return Sampled(design=design, points=points, axes=axes, fixed=read_fixed(path, doc, design.keys),
+                   in_report=in_report)
+
+
+def report_files(study: str) -> List[str]:
+    """What rule sensitivity_report writes for a sensitivity study (pipelines/sensitivity.smk)."""
+    from pipelines.plan import figure_data_path
+
+    figure = f"report/figures/sensitivity_{study}.png"
+    return [figure, figure_data_path(figure), f"report/tables/sensitivity_{study}.csv",
+            f"report/tables/sensitivity_{study}.md"]
+
+
+# --------------------------------------------------------------------------
+# placing the points
+
+
+def point_count(design: Design) -> int:
+    d = len(design.bounds)
+    if design.mode != SENSITIVITY_MODE:
+        return design.n
+    return design.n * (d + 2) if design.method == "sobol" else design.n * (d + 1)
+
+
+def salib_problem(design: Design, unit: bool = True) -> Dict[str, Any]:
+    """SALib's problem: unit bounds by default (we scale, so integer axes and rounding are ours)."""
+    return {"num_vars": len(design.bounds), "names": design.keys,
+            "bounds": [[0.0, 1.0] if unit else [b.low, b.high] for b in design.bounds]}
+
+
+def unit_sample(design: Design) -> np.ndarray:
+    """The design in the unit cube, (points, axes); the same design gives the same array."""
+    d = len(design.bounds)
+    if design.mode == SENSITIVITY_MODE:
+        if design.method == "sobol":
+            from SALib.sample import sobol
+
+            # Saltelli's cross-sampling of a scrambled Sobol' sequence: A, the AB_i, B per base row.
+            return sobol.sample(salib_problem(design), design.n, calc_second_order=False, scramble=True,
+                                seed=design.seed)
+        from SALib.sample import morris
+
+        return morris.sample(salib_problem(design), design.n, num_levels=design.levels, seed=design.seed)
+    from scipy.stats import qmc
+
+    if design.mode == "lhs":
+        engine = qmc.LatinHypercube(d, seed=design.seed)
+    elif design.mode == "sobol":
+        engine = qmc.Sobol(d, scramble=True, seed=design.seed)
+    else:
+        engine = qmc.Halton(d, scramble=True, seed=design.seed)
+    return engine.random(design.n)
+
+
+def scale(unit: np.ndarray, bounds: Tuple[Bound, ...]) -> List[List[Any]]:
+    """Unit-cube rows to axis values: rounded floats within [low, high], or ints of low..high."""
+    rows = [[None] * len(bounds) for _ in range(len(unit))]
+    for j, b in enumerate(bounds):
+        u = np.clip(unit[:, j], 0.0, 1.0)
+        if b.integer:
+            # n + 1 equal parts of [0, 1] for the n + 1 whole numbers; u = 1 (a Morris level) is the top one.
+            col = np.minimum(np.floor(b.low + u * (b.high - b.low + 1)), b.high).astype(int)
+            values = [int(v) for v in col]
+        else:
+            width = b.high - b.low
+            decimals = SIGNIFICANT_DIGITS - 1 - math.floor(math.log10(width))
+            col = np.clip(np.round(b.low + u * width, decimals), b.low, b.high)
+            values = [float(v) for v in col]
+        for i, v in enumerate(values):
+            rows[i][j] = v
+    return rows
+
+
+def point_id(index: int, count: int) -> str:
+    return f"{POINT_KEY}={index:0{max(MIN_ID_DIGITS, len(str(count - 1)))}d}"
+
+
+def design_points(design: Design) -> Tuple[Tuple["studies.Point", ...], Dict[str, List[Any]]]:
+    """The points (id by index, the sampled values by axis key) and each axis' values in point order."""
+    rows = scale(unit_sample(design), design.bounds)
+    keys = design.keys
+    points = tuple(studies.Point(id=point_id(i, len(rows)), values=dict(zip(keys, row)))
+                   for i, row in enumerate(rows))
+    axes = {k: [row[j] for row in rows] for j, k in enumerate(keys)}
+    return points, axes
