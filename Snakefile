@@ -69,8 +69,12 @@ rule all:
     input:
         "report/README.md",
         "report/provenance.md",
+        # the sensitivity studies of the report (pipelines/sensitivity.smk)
+        [f"report/{kind}/sensitivity_{name}.{ext}" for name in PLAN.sensitivity_studies(reported_only=True)
+         for kind, ext in (("tables", "md"), ("figures", "png"))],
 
 
 include: "pipelines/simulate.smk"
 include: "pipelines/aggregate.smk"
 include: "pipelines/report.smk"
+include: "pipelines/sensitivity.smk"

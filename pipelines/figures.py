@@ -42,6 +42,7 @@ STYLE = {
     "axes.formatter.useoffset": False,   # 21.75, not "+2.174e1" and 0.01
 }
 REF_COLOR, OURS_COLOR, PAPER_COLOR = "0.55", "tab:blue", "black"
+MAX_LINES = 12   # a study figure draws a line per value of its other axes up to this many
 
 
 # Per format, the metadata keys that would carry a date or a version.
@@ -257,11 +258,14 @@ def study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], labels: 
             cats = list(dict.fromkeys(df[axis]))
             xs, ticks = np.array([cats.index(v) for v in df[axis]], dtype=float), cats
         groups = df.groupby(axes[1:], sort=False).indices if len(axes) > 1 else {None: np.arange(len(df))}
+        style = "o-"
+        if len(groups) > MAX_LINES:   # a sampled design (pipelines/designs.py): a cloud of points, not lines
+            groups, style = {None: np.argsort(xs, kind="stable")}, "o"
         for i, (ax, col) in enumerate(zip(grid.flat, panels)):
             y = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
             for key, idx in groups.items():
                 label = "ours" if key is None else ", ".join(f"{k}={v}" for k, v in zip(axes[1:], np.atleast_1d(key)))
-                ax.plot(xs[idx], y[idx], "o-", ms=4, label=label)
+                ax.plot(xs[idx], y[idx], style, ms=4, label=label)
             if col in marks:
                 ax.plot([float(x) for x, _ in marks[col]], [v for _, v in marks[col]], "x", color=PAPER_COLOR,
                         ms=7, mew=1.6, label="paper")

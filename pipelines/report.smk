@@ -66,13 +66,13 @@ rule report:
         tables=[f"report/tables/{name}.md" for name in PAPER_TABLES],
         comparison="report/tables/paper_comparison.csv",
         figures=[f"report/figures/{name}.png" for name in SCOPE_FIGURES],
-        study_tables=[f"report/tables/study_{s}.md" for s in PLAN.studies],
-        study_figures=[f"report/figures/study_{s}.png" for s in PLAN.studies],
-        summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
+        study_tables=[f"report/tables/study_{s}.md" for s in PLAN.reported],
+        study_figures=[f"report/figures/study_{s}.png" for s in PLAN.reported],
+        summaries=[f"results/{s}/summary.parquet" for s in PLAN.reported],
         report_conf=os.path.join(CONF, "report.yaml"),
     params:
         studies=lambda w: {n: (s.description, s.scenario, s.mode, list(s.axes), len(s.points))
-                           for n, s in PLAN.studies.items()},
+                           for n, s in PLAN.reported.items()},
         scenarios=PLAN.scenarios(),
     output:
         "report/README.md",
@@ -91,8 +91,8 @@ rule provenance:
     while README.md and every table and figure must not.
     """
     input:
-        timeseries=[f for s in PLAN.studies for f in PLAN.point_files(s, "timeseries.parquet")],
-        summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
+        timeseries=[f for s in PLAN.reported for f in PLAN.point_files(s, "timeseries.parquet")],
+        summaries=[f"results/{s}/summary.parquet" for s in PLAN.reported],
     output:
         "report/provenance.md",
     log:

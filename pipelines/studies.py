@@ -339,8 +339,8 @@ class Resolver:
             options = available(self.conf_dir, key.replace(".", "/"))
             if format_value(value) not in options:
                 raise StudyError(
-                    f"{study.path}: {study.section(key)}.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
-                    f"expected one of {options}"
+                    f"{study.path}: {study.section(key)}.{key}={value!r}: no file "
+                    f"conf/{key.replace('.', '/')}/{value}.yaml; expected one of {options}"
                 )
         overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
         if "scenario" not in point.values:  # a scenario axis overrides the study's scenario
@@ -360,25 +360,27 @@ class Resolver:
         return cfg
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
-        node, path, axes = cfg, [], study.section(key)
+        node, path, section = cfg, [], study.section(key)
         for part in key.split("."):
             where = ".".join(path)
             if not OmegaConf.is_dict(node):
-                raise StudyError(f"{study.path}: {axes}.{key}: not a config key; {where} is a value without key {part!r}")
+                raise StudyError(f"{study.path}: {section}.{key}: not a config key; {where} is a value "
+                                 f"without key {part!r}")
             if part not in node:
                 known = [f"{where}.{k}" if where else k for k in sorted(node.keys())]
                 raise StudyError(
-                    f"{study.path}: {axes}.{key}: not a config key; expected one of {known}"
+                    f"{study.path}: {section}.{key}: not a config key; expected one of {known}"
                     + ("" if path else " or a config group")
                 )
             node, path = node[part], path + [part]
         if OmegaConf.is_dict(node):
-            raise StudyError(f"{study.path}: {axes}.{key}: is a section of the config, not a value; name a key inside it")
+            raise StudyError(f"{study.path}: {section}.{key}: is a section of the config, not a value; "
+                             "name a key inside it")
         try:
             OmegaConf.update(cfg, key, value, merge=False)
         except Exception as exc:
             msg = str(exc).splitlines()[0]
-            raise StudyError(f"{study.path}: {axes}.{key}={value!r}: wrong type ({msg})") from None
+            raise StudyError(f"{study.path}: {section}.{key}={value!r}: wrong type ({msg})") from None
 
     def yaml(self, study: Study, point: Point) -> str:
         return OmegaConf.to_yaml(self.config(study, point), resolve=True)

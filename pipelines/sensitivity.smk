@@ -1,0 +1,41 @@
+# Sensitivity studies (a `sensitivity:` block in conf/study/<name>.yaml, see
+# pipelines/designs.py): SALib's indices per output from the study's summary
+# table, as a table and a bar figure (pipelines/sensitivity.py).
+#
+#     snakemake --cores 2 sensitivity                    # every sensitivity study, also those out of the report
+#     snakemake --cores 2 report/tables/sensitivity_<study>.md
+#
+# A study in the report (the default) is in rule all too; `in_report: false`
+# keeps a long one out of the paper rebuild.
+
+from pipelines.designs import report_files as sensitivity_files  # noqa: E402
+
+
+rule sensitivity_report:
+    """Sobol' indices or Morris screening of each output the study names, with confidence intervals."""
+    input:
+        summary="results/{study}/summary.parquet",
+        report_conf=os.path.join(CONF, "report.yaml"),
+        code=[os.path.join(ROOT, "pipelines", name) for name in ("designs.py", "tables.py", "figures.py")],
+    output:
+        figure="report/figures/sensitivity_{study}.png",
+        data=figure_data_path("report/figures/sensitivity_{study}.png"),
+        csv="report/tables/sensitivity_{study}.csv",
+        md="report/tables/sensitivity_{study}.md",
+    wildcard_constraints:
+        study="|".join(PLAN.sensitivity_studies()) or "(?!)",   # only studies with a sensitivity block
+    params:
+        design=lambda w: PLAN.studies[w.study].design.as_params(),
+        description=lambda w: PLAN.studies[w.study].description,
+    log:
+        "results/logs/sensitivity_report/{study}.log",
+    conda:
+        ENV
+    script:
+        "sensitivity.py"
+
+
+rule sensitivity:
+    """Every sensitivity study's table and figure, whether or not it is in the report."""
+    input:
+        [f for name in PLAN.sensitivity_studies() for f in sensitivity_files(name)],
