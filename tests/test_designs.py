@@ -214,10 +214,12 @@ def test_the_fixed_block_applies_to_every_point_and_stays_out_of_the_ids(conf):
          "fixed.motor.gear_ratio: motor.gear_ratio is also an axis"),
         ("axes: {}\nfixed:\n  vehicle.mass: 270\n", "fixed.vehicle.mass: not a config key"),
         ("axes: {}\nfixed:\n  motor.gear_ratio: six\n", "fixed.motor.gear_ratio='six': wrong type"),
-        ("axes: {}\nfixed:\n  vehicle.mass_kg: -5\n", "(fixed.vehicle.mass_kg): vehicle.mass_kg=-5.0: expected a value > 0"),
+        ("axes: {}\nfixed:\n  vehicle.mass_kg: -5\n",
+         "(fixed.vehicle.mass_kg): vehicle.mass_kg=-5.0: expected a value > 0"),
         ("axes: {}\nfixed:\n  motor: nope\n", "fixed.motor='nope': no file conf/motor/nope.yaml"),
         ("axes: {}\nfixed:\n  vehicle.mass_kg: [240, 300]\n", "fixed.vehicle.mass_kg=[240, 300]: expected one scalar"),
-        ("axes: {}\nfixed:\n  scenario.name: '${now:%S}'\n", "fixed.scenario.name: value '${now:%S}' is an interpolation"),
+        ("axes: {}\nfixed:\n  scenario.name: '${now:%S}'\n",
+         "fixed.scenario.name: value '${now:%S}' is an interpolation"),
         ("axes: {}\nfixed:\n  scenario: endurance_4h\n", "fixed.scenario: the scenario is the study's own key"),
         ("axes: {}\nfixed: 3\n", "fixed=3; expected a mapping"),
         ("axes: {}\nin_report: maybe\n", "in_report='maybe'; expected true or false"),
@@ -248,3 +250,22 @@ def test_the_example_sobol_study_has_four_axes_and_192_points():
     study = s["sensitivity_vehicle"]
     assert study.design.method == "sobol" and len(study.axes) == 4
     assert len(study.points) == study.design.n * (4 + 2) == 192
+
+
+def test_the_study_figure_of_a_sampled_study_draws_one_cloud_of_points(tmp_path):
+    import numpy as np
+    import pandas as pd
+
+    from pipelines import figures
+
+    rng = np.random.default_rng(0)
+    df = pd.DataFrame({"vehicle.mass_kg": rng.uniform(240, 300, 40),
+                       "vehicle.drag_coefficient": rng.uniform(0.5, 0.9, 40)})
+    df["energy_kwh"] = df["vehicle.mass_kg"] / 1000 + df["vehicle.drag_coefficient"] / 10
+    report_conf = studies.read_yaml(os.path.join(ROOT, "conf", "report.yaml"))
+    path = str(tmp_path / "study_s.png")
+    figures.study_figure(df, list(df.columns[:2]), ["energy_kwh"], {}, {}, "s", "a sampled study", path,
+                         figures.Render.from_conf(report_conf))
+    data = pd.read_csv(plan.figure_data_path(path))
+    assert set(data["series"]) == {"ours"} and len(data) == 40
+    assert list(data["x"]) == sorted(data["x"])
