@@ -44,9 +44,10 @@ def test_dry_run_plans_one_simulation_per_study_point(tmp_path):
     run = snakemake(tmp_path / "work", "-n")
     assert run.returncode == 0, run.stderr
     all_studies, _ = studies.load(os.path.join(ROOT, "conf"))
+    reported = {n: s for n, s in all_studies.items() if s.in_report}   # in_report: false runs only when named
     jobs = planned_jobs(run.stdout)
-    assert jobs["simulate_point"] == sum(len(s.points) for s in all_studies.values())
-    assert jobs["aggregate_study"] == jobs["study_report"] == len(all_studies)
+    assert jobs["simulate_point"] == sum(len(s.points) for s in reported.values())
+    assert jobs["aggregate_study"] == jobs["study_report"] == len(reported)
     assert jobs["scope_figures"] == jobs["paper_tables"] == jobs["report"] == 1
 
 
