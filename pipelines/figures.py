@@ -42,6 +42,7 @@ STYLE = {
     "axes.formatter.useoffset": False,   # 21.75, not "+2.174e1" and 0.01
 }
 REF_COLOR, OURS_COLOR, PAPER_COLOR = "0.55", "tab:blue", "black"
+MAX_LINES = 12   # a study figure draws a line per value of its other axes up to this many
 
 
 # Per format, the metadata keys that would carry a date or a version.
@@ -472,6 +473,9 @@ def draw_study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], lab
         xs, ticks = np.array([cats.index(v) for v in df[layout.x]], dtype=float), cats
     groups = (df.groupby(list(layout.groups), sort=False).indices if layout.groups
               else {None: np.arange(len(df))})
+    style = "o-"
+    if len(groups) > MAX_LINES:   # a sampled design (pipelines/designs.py): a cloud of points, not lines
+        groups, style = {None: np.arange(len(df))}, "o"
     colors = (plt.get_cmap("viridis")(np.linspace(0.0, 0.9, len(groups))) if len(groups) > 10
               else [f"C{k}" for k in range(len(groups))])
     for ax, col in zip(used, panels):
@@ -481,7 +485,7 @@ def draw_study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], lab
             label = "ours" if key is None else ", ".join(
                 f"{k}={format_value(v.item() if hasattr(v, 'item') else v)}"
                 for k, v in zip(layout.groups, np.atleast_1d(key)))
-            ax.plot(xs[idx], y[idx], "o-", ms=4, color=color, label=label)
+            ax.plot(xs[idx], y[idx], style, ms=4, color=color, label=label)
         px = np.array([float(x) for x, _ in marks.get(col, [])])
         py = np.array([float(v) for _, v in marks.get(col, [])])
         limits, off = y_limits(y, py, widen_max)

@@ -265,6 +265,17 @@ class Plan:
         """The study's points in its order (the rows of its summary table)."""
         return [p.id for p in self.studies[study].points]
 
+    # ---- sampled and sensitivity studies (pipelines/designs.py) --------------
+
+    @property
+    def reported(self) -> Dict[str, Study]:
+        """The studies of the paper rebuild (rule all, report/); `in_report: false` ones run when named."""
+        return {n: s for n, s in self.studies.items() if s.in_report}
+
+    def sensitivity_studies(self, reported_only: bool = False) -> List[str]:
+        pool = self.reported if reported_only else self.studies
+        return [n for n, s in pool.items() if s.design is not None and s.design.method is not None]
+
 
 @dataclass(frozen=True)
 class StudyPlan:

@@ -94,13 +94,13 @@ rule report:
         tables=[f"report/tables/{name}.md" for name in PAPER_TABLES],
         comparison="report/tables/paper_comparison.csv",
         figures=[f"report/figures/{name}.png" for name in SCOPE_FIGURES],
-        study_tables=[f"report/tables/study_{s}.md" for s in PLAN.studies],
-        study_figures=[f"report/figures/study_{s}.png" for s in PLAN.studies],
-        summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
+        study_tables=[f"report/tables/study_{s}.md" for s in PLAN.reported],
+        study_figures=[f"report/figures/study_{s}.png" for s in PLAN.reported],
+        summaries=[f"results/{s}/summary.parquet" for s in PLAN.reported],
         report_conf=os.path.join(CONF, "report.yaml"),
     params:
-        studies={n: study_info(s) for n, s in PLAN.studies.items()},
-        baseline=[s for s in PLAN.studies if s in BASELINE_STUDIES],
+        studies={n: study_info(s) for n, s in PLAN.reported.items()},
+        baseline=[s for s in PLAN.reported if s in BASELINE_STUDIES],
         scenarios=PLAN.scenarios(),
     output:
         readme="report/README.md",
@@ -120,8 +120,8 @@ rule provenance:
     while README.md and every table and figure must not.
     """
     input:
-        batches=lambda w: [f for s in PLAN.studies for f in PLAN.batch_files(s)],
-        summaries=[f"results/{s}/summary.parquet" for s in PLAN.studies],
+        batches=lambda w: [f for s in PLAN.reported for f in PLAN.batch_files(s)],
+        summaries=[f"results/{s}/summary.parquet" for s in PLAN.reported],
     output:
         "report/provenance.md",
     log:

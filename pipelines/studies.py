@@ -31,7 +31,7 @@ import json
 import math
 import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
 import yaml
@@ -90,6 +90,14 @@ class Study:
     timeseries_dt_s: Optional[float] = None   # the written timeseries' interval (None: sim.output_dt_s)
     batch_size: Optional[int] = None          # points per job (None: from conf/sweep.yaml's target job time)
     max_points: Optional[int] = None          # the study's own limit, needed above conf/sweep.yaml's
+    # A sampled design and the fixed overrides of every point (pipelines/designs.py).
+    fixed: Dict[str, Any] = field(default_factory=dict)
+    design: Optional[Any] = None   # designs.Design; None for a grid (product, zip)
+    in_report: bool = True         # false: out of rule all, built when its files are named
+
+    def section(self, key: str) -> str:
+        """The study file's section that sets `key`, for error messages: fixed, bounds or axes."""
+        return "fixed" if key in self.fixed else "bounds" if self.design is not None else "axes"
 
 
 def sweep_settings(conf_dir: str) -> Dict[str, Any]:
@@ -271,20 +279,21 @@ def read_study(path: str, conf_dir: str) -> Study:
     shown = os.path.relpath(path, os.path.dirname(os.path.abspath(conf_dir)))  # "conf/study/x.yaml" in messages
     doc = read_study_yaml(path, shown)
     path = shown
+    from pipelines import designs  # sampled modes, fixed and sensitivity; it imports this module
     if not _NAME.match(name):
         raise StudyError(f"{path}: the study name {name!r} must be letters, digits, '_' or '-'")
     if not isinstance(doc, dict):
         raise StudyError(f"{path}: expected a mapping with keys {list(STUDY_KEYS)}")
-    unknown = [k for k in doc if k not in STUDY_KEYS]
+    unknown = [k for k in doc if k not in STUDY_KEYS + designs.KEYS]
     if unknown:
-        raise StudyError(f"{path}: unknown key {unknown[0]!r}; expected one of {list(STUDY_KEYS)}")
+        raise StudyError(f"{path}: unknown key {unknown[0]!r}; expected one of {list(STUDY_KEYS + designs.KEYS)}")
     scenario = doc.get("scenario", "reference")
     scenarios = available(conf_dir, "scenario")
     if scenario not in scenarios:
         raise StudyError(f"{path}: scenario={scenario!r} is not in conf/scenario/; expected one of {scenarios}")
-    mode = doc.get("mode", "product")
-    if mode not in MODES:
-        raise StudyError(f"{path}: mode={mode!r}; expected one of {list(MODES)}")
+    mode = doc.get("mode", designs.default_mode(doc))
+    if mode not in MODES + designs.MODES:
+        raise StudyError(f"{path}: mode={mode!r}; expected one of {list(MODES + designs.MODES)}")
     axes_raw = doc.get("axes") or {}
     if not isinstance(axes_raw, dict):
         raise StudyError(f"{path}: axes={axes_raw!r}; expected a mapping of config key to values")
@@ -304,11 +313,17 @@ def read_study(path: str, conf_dir: str) -> Study:
             raise StudyError(f"{path}: timeseries_dt_s={dt!r}: applies to written timeseries; expected "
                              "outputs: timeseries or cells with it")
     batch_size, max_points = (_count(path, k, doc.get(k)) for k in ("batch_size", "max_points"))
-    for key in axes_raw:
-        check_key(path, str(key))
-    axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
-    check_size(path, axes, mode, max_points, sweep_settings(conf_dir)["max_points"])
-    points = expand(axes, mode, path)
+    limit = sweep_settings(conf_dir)["max_points"]
+    sampled = designs.read(path, doc, mode, conf_dir)
+    if sampled.design is not None:
+        axes, points = sampled.axes, list(sampled.points)
+        check_size(path, len(points), max_points, limit)
+    else:
+        for key in axes_raw:
+            check_key(path, str(key))
+        axes = {str(k): parse_axis(path, str(k), v) for k, v in axes_raw.items()}
+        check_size(path, grid_size(axes, mode), max_points, limit)
+        points = expand(axes, mode, path)
     check_names(name, path, points)
     return Study(
         name=name,
@@ -322,6 +337,9 @@ def read_study(path: str, conf_dir: str) -> Study:
         timeseries_dt_s=None if dt is None else float(dt),
         batch_size=batch_size,
         max_points=max_points,
+        fixed=sampled.fixed,
+        design=sampled.design,
+        in_report=sampled.in_report,
     )
 
 
@@ -331,13 +349,17 @@ def _count(path: str, key: str, value: Any) -> Optional[int]:
     return value
 
 
-def check_size(path: str, axes: Dict[str, List[Any]], mode: str, max_points: Optional[int], limit: int) -> None:
+def grid_size(axes: Dict[str, List[Any]], mode: str) -> int:
+    """The points a grid study will have, counted before it is expanded."""
+    sizes = [len(v) for v in axes.values()]
+    return 1 if not sizes else (max(sizes) if mode == "zip" else math.prod(sizes))
+
+
+def check_size(path: str, count: int, max_points: Optional[int], limit: int) -> None:
     """A study above conf/sweep.yaml's max_points runs only if its own file says so, before it is expanded.
 
     Ten axes of ten values are a few lines and 10^10 points: a typo should not plan a month of work.
     """
-    sizes = [len(v) for v in axes.values()]
-    count = 1 if not sizes else (max(sizes) if mode == "zip" else math.prod(sizes))
     if max_points is None and count > limit:
         raise StudyError(f"{path}: {count} points, above the limit of {limit} points (max_points in "
                          f"conf/{SWEEP_FILE}); a study this big runs only with max_points: {count} (or more) "
@@ -439,7 +461,7 @@ class Resolver:
     def _split(self, study: Study, point: Point) -> Tuple[Tuple[str, ...], List[Tuple[str, Any]]]:
         """The point's base (Hydra overrides) and its scalar values."""
         groups, scalars = [], []
-        for key, value in point.values.items():
+        for key, value in {**study.fixed, **point.values}.items():   # fixed: every point, not in its id
             (groups if self.is_group(key) else scalars).append((key, value))
         for key, value in groups:
             if key not in self._options:
@@ -447,8 +469,8 @@ class Resolver:
             options = self._options[key]
             if format_value(value) not in options:
                 raise StudyError(
-                    f"{study.path}: axes.{key}={value!r}: no file conf/{key.replace('.', '/')}/{value}.yaml; "
-                    f"expected one of {options}"
+                    f"{study.path}: {study.section(key)}.{key}={value!r}: no file "
+                    f"conf/{key.replace('.', '/')}/{value}.yaml; expected one of {options}"
                 )
         overrides = tuple(f"{k.replace('.', '/')}={format_value(v)}" for k, v in groups)
         if "scenario" not in point.values:  # a scenario axis overrides the study's scenario
@@ -505,7 +527,6 @@ class Resolver:
         from model.config import ConfigError, to_config, validate
 
         overrides, scalars = self._split(study, point)
-        keys = ", ".join(f"axes.{k}" for k in point.values) or "scenario"
         try:
             if self._interpolated(study, overrides):
                 cfg = self._composed_base(study, overrides).copy()
@@ -527,6 +548,7 @@ class Resolver:
                 typed.sort()
                 digest = _digest([self._base_digest(overrides, base, tuple(k for k, _ in typed)), typed])
         except ConfigError as exc:
+            keys = ", ".join(f"{study.section(k)}.{k}" for k in {**study.fixed, **point.values}) or "scenario"
             raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
         if study.timeseries_dt_s is not None:
             ratio = study.timeseries_dt_s / obj.sim.output_dt_s
@@ -548,25 +570,27 @@ class Resolver:
         return OmegaConf.structured(self.resolve(study, point).config)
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
-        node, path = cfg, []
+        node, path, section = cfg, [], study.section(key)
         for part in key.split("."):
             where = ".".join(path)
             if not OmegaConf.is_dict(node):
-                raise StudyError(f"{study.path}: axes.{key}: not a config key; {where} is a value without key {part!r}")
+                raise StudyError(f"{study.path}: {section}.{key}: not a config key; {where} is a value "
+                                 f"without key {part!r}")
             if part not in node:
                 known = [f"{where}.{k}" if where else k for k in sorted(node.keys())]
                 raise StudyError(
-                    f"{study.path}: axes.{key}: not a config key; expected one of {known}"
+                    f"{study.path}: {section}.{key}: not a config key; expected one of {known}"
                     + ("" if path else " or a config group")
                 )
             node, path = node[part], path + [part]
         if OmegaConf.is_dict(node):
-            raise StudyError(f"{study.path}: axes.{key}: is a section of the config, not a value; name a key inside it")
+            raise StudyError(f"{study.path}: {section}.{key}: is a section of the config, not a value; "
+                             "name a key inside it")
         try:
             OmegaConf.update(cfg, key, value, merge=False)
         except Exception as exc:
             msg = str(exc).splitlines()[0]
-            raise StudyError(f"{study.path}: axes.{key}={value!r}: wrong type ({msg})") from None
+            raise StudyError(f"{study.path}: {section}.{key}={value!r}: wrong type ({msg})") from None
 
     def yaml(self, study: Study, point: Point) -> str:
         return OmegaConf.to_yaml(self.config(study, point), resolve=True)
@@ -579,7 +603,8 @@ def check_cycle_file(study: Study, point: Point, cfg) -> None:
     source, path = cfg.cycle.source, cfg.cycle.path
     if source not in ("csv", "mat") or os.path.exists(_resolve(path)):
         return
-    key = "axes.cycle.path" if "cycle.path" in point.values else "cycle.path"
+    key = f"{study.section('cycle.path')}.cycle.path" if "cycle.path" in {**study.fixed, **point.values} \
+        else "cycle.path"
     raise StudyError(
         f"{study.path}: point {point.id}: {key}={path!r} (cycle.source={source}): no such file; expected a "
         f"path that is absolute, relative to the working directory ({os.getcwd()}) or to the project root ({ROOT})"

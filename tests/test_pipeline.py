@@ -49,13 +49,13 @@ def test_dry_run_plans_one_simulation_per_batch_covering_every_study_point(tmp_p
     run = snakemake(tmp_path / "work", "-n")
     assert run.returncode == 0, run.stderr
     the_plan = plan.Plan.load(os.path.join(ROOT, "conf"))
-    all_studies = the_plan.studies
+    reported = the_plan.reported   # in_report: false runs only when named
     jobs = planned_jobs(run.stdout)
-    assert batch_jobs(run.stdout) == sum(len(the_plan.batches(s)) for s in all_studies)
-    for name, study in all_studies.items():
+    assert batch_jobs(run.stdout) == sum(len(the_plan.batches(s)) for s in reported)
+    for name, study in the_plan.studies.items():
         in_batches = [p for ids in the_plan.batches(name).values() for p in ids]
         assert sorted(in_batches) == sorted(p.id for p in study.points)
-    assert jobs["aggregate_study"] == jobs["study_report"] == len(all_studies)
+    assert jobs["aggregate_study"] == jobs["study_report"] == len(reported)
     assert jobs["scope_figures"] == jobs["paper_tables"] == jobs["report"] == 1
 
 
