@@ -473,8 +473,9 @@ def draw_study_figure(df: pd.DataFrame, axes: List[str], columns: List[str], lab
         xs, ticks = np.array([cats.index(v) for v in df[layout.x]], dtype=float), cats
     groups = (df.groupby(list(layout.groups), sort=False).indices if layout.groups
               else {None: np.arange(len(df))})
-    style = "o-"
-    if len(groups) > MAX_LINES:   # a sampled design (pipelines/designs.py): a cloud of points, not lines
+    # a sampled design (pipelines/designs.py), or more lines than a reader can tell apart: a cloud of points
+    style = "o-" if mode in ("product", "zip") else "o"
+    if len(groups) > MAX_LINES:
         groups, style = {None: np.arange(len(df))}, "o"
     colors = (plt.get_cmap("viridis")(np.linspace(0.0, 0.9, len(groups))) if len(groups) > 10
               else [f"C{k}" for k in range(len(groups))])

@@ -265,7 +265,7 @@ def test_the_study_figure_of_a_sampled_study_draws_one_cloud_of_points(tmp_path)
     report_conf = studies.read_yaml(os.path.join(ROOT, "conf", "report.yaml"))
     path = str(tmp_path / "study_s.png")
     figures.study_figure(df, list(df.columns[:2]), ["energy_kwh"], {}, {}, "s", "a sampled study", path,
-                         figures.Render.from_conf(report_conf))
+                         figures.Render.from_conf(report_conf), mode="lhs")
     data = pd.read_csv(plan.figure_data_path(path))
     assert set(data["series"]) == {"ours"} and len(data) == 40
     assert list(data["x"]) == sorted(data["x"])
