@@ -34,11 +34,17 @@ def _rel(path: str) -> str:
     return os.path.relpath(path, "report")
 
 
+# A study table longer than this is linked from the report, not written into it.
+MAX_INLINE_ROWS = 50
+
+
 def study_info(study) -> Dict[str, Any]:
     """What the report says of a study (a pipelines.studies.Study), as plain data for a rule's params."""
+    design = getattr(study, "design", None)
     return {"description": study.description, "scenario": study.scenario, "mode": study.mode,
             "axes": list(study.axes), "points": len(study.points),
-            "values": {a: list(v) for a, v in study.axes.items()}}
+            "values": {a: list(v) for a, v in study.axes.items()},
+            "sensitivity": design is not None and design.method is not None}
 
 
 def table_title(published: Dict[str, Any], name: str) -> str:
@@ -72,9 +78,16 @@ def study_sections(studies: Dict[str, Dict[str, Any]], study_tables: Dict[str, s
             "",
             f"*{study_caption(s)}*",
             "",
-            _read(study_tables[name]),
-            "",
         ]
+        if s.get("sensitivity"):   # what a sensitivity study is for: its indices (pipelines/sensitivity.py)
+            out += [f"![sensitivity {name}](figures/sensitivity_{name}.png)", "",
+                    _read(os.path.join(os.path.dirname(study_tables[name]), f"sensitivity_{name}.md")), ""]
+        if s["points"] <= MAX_INLINE_ROWS:
+            out += [_read(study_tables[name]), ""]
+        else:   # a sweep of hundreds of points is a file to open, not a page to scroll
+            table = _rel(study_tables[name])
+            out += [f"Its {s['points']} points, a row each: [{table}]({table}), "
+                    f"[{table[:-3]}.csv]({table[:-3]}.csv).", ""]
     return out
 
 

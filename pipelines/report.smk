@@ -97,6 +97,8 @@ rule report:
         study_tables=[f"report/tables/study_{s}.md" for s in PLAN.reported],
         study_figures=[f"report/figures/study_{s}.png" for s in PLAN.reported],
         summaries=[f"results/{s}/summary.parquet" for s in PLAN.reported],
+        sensitivity=[f"report/{kind}/sensitivity_{s}.{ext}" for s in PLAN.sensitivity_studies(reported_only=True)
+                     for kind, ext in (("tables", "md"), ("figures", "png"))],
         report_conf=os.path.join(CONF, "report.yaml"),
     params:
         studies={n: study_info(s) for n, s in PLAN.reported.items()},

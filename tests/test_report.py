@@ -274,3 +274,32 @@ def test_y_limits_widen_up_to_widen_max_times_our_range_then_mark_off_scale(ours
     (lo, hi), off = figures.y_limits(np.array(ours), np.array(paper), widen_max=4.0)
     assert (not off.any()) == widen
     assert all(lo < p < hi for p in paper) == widen
+
+
+def _section(tmp_path, points, sensitivity=False):
+    from pipelines import report
+
+    tables = tmp_path / "report" / "tables"
+    tables.mkdir(parents=True, exist_ok=True)
+    (tables / "study_s.md").write_text("| point |\n|---|\n" + "".join(f"| {i} |\n" for i in range(points)))
+    (tables / "sensitivity_s.md").write_text("| output | axis | S1 |\n")
+    info = {"description": "a study", "scenario": "reference", "mode": "lhs", "axes": ["vehicle.mass_kg"],
+            "points": points, "values": {"vehicle.mass_kg": list(range(points))}, "sensitivity": sensitivity}
+    return "\n".join(report.study_sections({"s": info}, {"s": str(tables / "study_s.md")},
+                                           {"s": str(tmp_path / "report" / "figures" / "study_s.png")}))
+
+
+def test_a_study_table_of_a_few_points_is_written_into_the_report(tmp_path):
+    assert "| 49 |" in _section(tmp_path, 50)
+
+
+def test_a_study_of_hundreds_of_points_is_linked_from_the_report_not_written_into_it(tmp_path):
+    text = _section(tmp_path, 768)
+    assert "| 1 |" not in text
+    assert "Its 768 points, a row each:" in text and ".csv" in text
+
+
+def test_a_sensitivity_study_shows_its_indices_and_their_figure(tmp_path):
+    text = _section(tmp_path, 768, sensitivity=True)
+    assert "| output | axis | S1 |" in text
+    assert "figures/sensitivity_s.png" in text
