@@ -5,45 +5,17 @@ import shutil
 import textwrap
 
 import pytest
-from conftest import ROOT
+from conftest import ROOT, refused, write_study
+from conftest import load_studies as load
 from omegaconf import OmegaConf
 
 from pipelines import designs, plan, studies
-from pipelines.studies import StudyError
 
 BOUNDS = """
     bounds:
       vehicle.mass_kg: [240, 300]
       vehicle.drag_coefficient: [0.5, 0.9]
 """
-
-
-@pytest.fixture
-def conf(tmp_path):
-    """A copy of conf/ without its studies, to drop study files into."""
-    target = tmp_path / "conf"
-    shutil.copytree(os.path.join(ROOT, "conf"), target)
-    shutil.rmtree(target / "study")
-    (target / "study").mkdir()
-    return target
-
-
-def write_study(conf, name, text):
-    (conf / "study" / f"{name}.yaml").write_text(textwrap.dedent(text))
-
-
-def load(conf):
-    return studies.load(str(conf))
-
-
-def refused(conf, text):
-    """The message of the StudyError that a study file "bad.yaml" with this text gives."""
-    write_study(conf, "bad", text)
-    with pytest.raises(StudyError) as err:
-        load(conf)
-    message = str(err.value)
-    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
-    return message
 
 
 @pytest.mark.parametrize("mode", designs.DESIGN_MODES)

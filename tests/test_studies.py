@@ -1,45 +1,14 @@
 """Studies as config: expansion of axes into points, their ids, and errors on bad study files."""
 
 import os
-import shutil
-import textwrap
 
 import pytest
-from conftest import ROOT, cfg
+from conftest import ROOT, cfg, refused, write_study
+from conftest import load_studies as load
 from omegaconf import OmegaConf
 
 from pipelines import studies
 from pipelines.studies import StudyError
-
-
-@pytest.fixture
-def conf(tmp_path):
-    """A copy of conf/ without its studies, to drop study files into."""
-    target = tmp_path / "conf"
-    shutil.copytree(os.path.join(ROOT, "conf"), target)
-    shutil.rmtree(target / "study")
-    (target / "study").mkdir()
-    return target
-
-
-def write_study(conf, name, text):
-    path = conf / "study" / f"{name}.yaml"
-    path.write_text(textwrap.dedent(text))
-    return str(path)
-
-
-def load(conf):
-    return studies.load(str(conf))
-
-
-def refused(conf, text):
-    """The message of the StudyError that a study file "bad.yaml" with this text gives."""
-    write_study(conf, "bad", text)
-    with pytest.raises(StudyError) as err:
-        load(conf)
-    message = str(err.value)
-    assert message.startswith(os.path.join("conf", "study", "bad.yaml") + ":"), message
-    return message
 
 
 def test_product_mode_spans_the_grid_in_axis_order(conf):
