@@ -55,7 +55,7 @@ def test_the_projects_studies_plan_without_composing_a_point(monkeypatch):
     monkeypatch.setattr(plan.Resolver, "resolve", lambda self, s, p: calls.append(s.name))
     the_plan = plan.Plan.load(os.path.join(ROOT, "conf"))
     assert {n: len(the_plan.batches(n)) for n in the_plan.studies} == {
-        "battery_config": 1, "gear_ratio": 1, "reference": 1, "vehicle_mass": 1, "sensitivity_vehicle": 1}
+        "battery_config": 1, "gear_ratio": 1, "reference": 1, "vehicle_mass": 1, "sensitivity_vehicle": 16}
     assert the_plan.point_files("reference") == ["results/reference/base/timeseries.parquet",
                                                  "results/reference/base/config.yaml"]
     assert calls == []
