@@ -652,6 +652,10 @@ def accept(settings: Settings, cores: int = 2, rebuild: bool = True, quiet: bool
     staged = settings.baseline.rstrip("/") + ".accepting"
     shutil.rmtree(staged, ignore_errors=True)
     shutil.copytree(new_dir, staged)
+    if studies is not None:   # the baseline holds its own studies only (the next run writes the others back)
+        for rel in hashes(staged, settings.skip):
+            if outside(rel, studies) and rel != USER_STUDIES:
+                os.remove(os.path.join(staged, rel))
     manifest = write_manifest(staged, settings.skip, studies)
     # Swap by renames, so that an interruption leaves either the old or the new baseline in place.
     old = settings.baseline.rstrip("/") + ".replaced"

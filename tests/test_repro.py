@@ -356,6 +356,20 @@ def test_a_check_whose_conf_lists_other_studies_than_the_baseline_covers_says_to
         repro.check(s, rebuild=False)
 
 
+def test_accept_keeps_the_baseline_to_its_own_studies(tmp_path):
+    s = dataclasses.replace(settings(tmp_path), studies=("paper",))
+    build = pathlib.Path(s.build) / "report"
+    tiny_report(build)
+    study_files(build, "paper")
+    study_files(build, "mine")
+    (build / "user_studies.md").write_text("## mine\n")
+    manifest = repro.accept(s, rebuild=False)
+    assert manifest["studies"] == ["paper"]
+    kept = repro.hashes(s.baseline, ())
+    assert "tables/study_paper.csv" in kept and not any("study_mine" in f for f in kept)
+    assert "user_studies.md" in kept and "user_studies.md" not in manifest["files"]
+
+
 def test_baseline_studies_are_rewritten_in_place_keeping_the_rest_of_repro_yaml(tmp_path):
     conf = repro_conf(tmp_path)
     before = (conf / "repro.yaml").read_text()
