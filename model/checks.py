@@ -9,11 +9,11 @@ figure, the bound's key, the likely cause and what to change.
 
 from __future__ import annotations
 
-import math
 from typing import Dict, List
 
 import numpy as np
 
+from . import motor, vehicle
 from .config import Config
 
 
@@ -23,7 +23,7 @@ class RunCheckError(RuntimeError):
 
 def speed_limit_mps(c: Config) -> float:
     """The vehicle speed at which the motor reaches its speed limit, through the gear."""
-    return c.motor.speed_max_rpm * 2.0 * math.pi / 60.0 * c.vehicle.tire_radius_m / c.motor.gear_ratio
+    return c.motor.speed_max_rpm * motor.RPM * c.vehicle.tire_radius_m / c.motor.gear_ratio
 
 
 def problems(c: Config, signals: Dict[str, np.ndarray], summary: Dict[str, float]) -> List[str]:
@@ -41,7 +41,7 @@ def problems(c: Config, signals: Dict[str, np.ndarray], summary: Dict[str, float
     # over each output interval: a lower bound of the peak, enough to catch the unphysical
     a_max = float(np.max(np.abs(np.diff(v)) / np.diff(signals["time_s"]))) if v.size > 1 else 0.0
     if not a_max <= k.acceleration_max_m_s2:
-        f_wheel = c.motor.torque_max_nm * c.motor.gear_ratio * c.vehicle.transmission_efficiency / c.vehicle.tire_radius_m
+        f_wheel = vehicle.tractive_force(c.motor.torque_max_nm, c.motor.gear_ratio, vehicle.params(c.vehicle))
         out.append(
             f"the vehicle accelerated at {a_max:.3g} m/s^2, beyond sim.checks.acceleration_max_m_s2="
             f"{k.acceleration_max_m_s2}: the motor's wheel force {f_wheel:.4g} N (motor.torque_max_nm="

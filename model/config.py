@@ -373,13 +373,14 @@ def _unknown_keys(node: Any, schema: type, prefix: str = "") -> List[tuple]:
     Hydra's `+key=value` adds keys that the schema lacks; OmegaConf then drops
     them without a word when it builds the dataclasses, so a typo would run.
     """
-    fields = {f.name: f for f in dataclasses.fields(schema)}
+    defaults = schema()   # its nested sections are the nested schemas
+    known = sorted(f.name for f in dataclasses.fields(schema))
     out = []
     for key in node.keys():
-        if key not in fields:
-            out.append((f"{prefix}{key}", sorted(fields)))
+        if key not in known:
+            out.append((f"{prefix}{key}", known))
             continue
-        sub = getattr(schema(), key)
+        sub = getattr(defaults, key)
         if dataclasses.is_dataclass(sub) and OmegaConf.is_dict(node[key]):
             out.extend(_unknown_keys(node[key], type(sub), f"{prefix}{key}."))
     return out

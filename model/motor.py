@@ -102,33 +102,6 @@ def electrical_power(torque, omega, p):
     return mech + p.k_copper * torque * torque + p.k_iron * omega * omega + p.loss_fixed
 
 
-@kernel
-def torque_for_power(power, omega, torque_sign, p):
-    """The torque (of sign torque_sign) at which the drive draws `power`.
-
-    Used when the pack cannot supply (or absorb) what the torque asks, so the
-    torque is derated to what the pack gives. Closed form: linear for the
-    constant model, a quadratic in tau for the loss model.
-    """
-    if p.loss_kind == LOSS_CONSTANT:
-        if omega <= 0.0:
-            return 0.0
-        mech = power * p.efficiency if power >= 0.0 else power / p.efficiency
-        return mech / omega
-    c = p.k_iron * omega * omega + p.loss_fixed - power  # k_c t^2 + w t + c = 0
-    if p.k_copper <= 0.0:
-        return -c / omega if omega > 0.0 else 0.0
-    disc = omega * omega - 4.0 * p.k_copper * c
-    if disc < 0.0:  # beyond the most the drive can regenerate: the extremum of the parabola
-        return -omega / (2.0 * p.k_copper)
-    # the root nearer zero torque (the other lies past the extremum), in a form
-    # that stays accurate when c -> 0
-    t = -2.0 * c / (omega + math.sqrt(disc))
-    if t * torque_sign < 0.0:  # the demand is below the drive's standing losses
-        return 0.0
-    return t
-
-
 def loss_power(torque: float, omega: float, p: MotorParams) -> float:
     """Power lost in motor and drive at a torque and speed (W, >= 0)."""
     return electrical_power(torque, omega, p) - torque * omega

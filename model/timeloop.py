@@ -348,7 +348,7 @@ def run(cfg: Any) -> RawRun:
     soc0 = state.soc.copy()
     w = battery.work_arrays(pp)
     n_g, n_p = pp.capacity.shape
-    # a record is one contiguous row: recording every step writes one cache line or two, not one per signal
+    # a record is one row of the matrix, written together
     sig = np.zeros((n_rows, len(SIGNALS)))
     mod = np.zeros((n_rows, 3, pp.n_modules))
     cells = np.zeros((4, n_rows, n_g, n_p) if c.sim.record_cells else (4, 0, n_g, n_p))

@@ -56,12 +56,3 @@ def test_loss_model_regeneration_recovers_mechanical_power_less_the_loss(lossy):
     p = motor.electrical_power(tau, w, lossy)
     assert p == pytest.approx(tau * w + motor.loss_power(tau, w, lossy))
     assert -p < -tau * w
-
-
-@pytest.mark.parametrize("torque", [30.0, 5.0, -5.0, -30.0])
-@pytest.mark.parametrize("which", ["mp", "lossy"])
-def test_torque_for_power_inverts_electrical_power(torque, which, request):
-    p = request.getfixturevalue(which)
-    w = 250.0
-    power = motor.electrical_power(torque, w, p)
-    assert motor.torque_for_power(power, w, 1.0 if torque > 0 else -1.0, p) == pytest.approx(torque)
