@@ -61,7 +61,9 @@ class Progress:
             except (OSError, ValueError):
                 continue
             done += int(doc.get("done", 0))
-            if doc.get("done", 0) < doc.get("points", 0) and now - doc.get("updated", 0) < RUNNING_S:
+            # this job's own batch is running while it speaks, even at its last point
+            running = b == self.batch or doc.get("done", 0) < doc.get("points", 0)
+            if running and now - doc.get("updated", 0) < RUNNING_S:
                 rate += float(doc.get("rate") or 0.0)
         return done, rate
 

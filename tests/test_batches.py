@@ -81,3 +81,15 @@ def test_progress_names_points_done_the_rate_and_the_time_left(tmp_path, caplog)
     meter.step(5)
     assert "5/10 points of batch a, 0.50 points/s, ETA 10s; study grid: 5/20 points, 0.50 points/s, ETA 30s" \
         in caplog.text
+
+
+
+def test_the_study_rate_counts_a_batch_at_its_last_point(tmp_path, caplog):
+    now = [0.0]
+    caplog.set_level("INFO", logger="progress")
+    meter = progress.Progress("grid", "a", 10, 20, ["a", "b"], every_s=5.0, results=str(tmp_path),
+                              clock=lambda: now[0])
+    now[0] = 10.0
+    meter.step(10)
+    assert "10/10 points of batch a, 1.00 points/s, ETA 0s; study grid: 10/20 points, 1.00 points/s, ETA 10s" \
+        in caplog.text
