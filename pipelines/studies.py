@@ -633,6 +633,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     import argparse
 
     from pipelines.plan import Plan
+    # Run as `python -m pipelines.studies`, this module is __main__, and the
+    # StudyError that Plan raises is the one of the imported pipelines.studies.
+    from pipelines.studies import StudyError
 
     ap = argparse.ArgumentParser(description=main.__doc__)
     ap.add_argument("--conf", default=os.path.join(ROOT, "conf"))

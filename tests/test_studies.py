@@ -268,3 +268,18 @@ def test_a_study_above_its_own_max_points_is_refused(conf):
 ])
 def test_a_bad_output_or_batch_setting_is_refused_naming_the_key(conf, text, expected):
     assert expected in refused(conf, text)
+
+
+def test_the_study_listing_refuses_a_bad_study_naming_it_without_a_traceback(tmp_path):
+    import shutil
+    import subprocess
+    import sys
+
+    conf = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), conf)   # the paper's studies, and one bad one
+    write_study(conf, "bad", "axes:\n  battery.cells_in_parallel: 0,16\n")
+    proc = subprocess.run([sys.executable, "-m", "pipelines.studies", "--conf", str(conf)], cwd=ROOT,
+                          capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "error: conf/study/bad.yaml: point battery.cells_in_parallel=0" in proc.stdout
+    assert "Traceback" not in proc.stderr
