@@ -12,6 +12,9 @@
 # that was already running is used and left alone, and so is any other process. The config goes to
 # /etc/slurm/slurm.conf, where the clients look, marked as this script's; a slurm.conf without the
 # mark (a real site's) is never overwritten: start refuses. The daemons talk over 127.0.0.1 only.
+# Two callers on one machine (two CI runs) share the one cluster: `start` records who started it
+# ($EBAJA_SLURM_OWNER, default "manual"; .ci/run sets its own), a later `start` finds it up and uses it,
+# and `stop` ends it only for the caller that started it.
 #
 # The settings, from a trial on a container of this kind (issue 14): proctrack/linuxproc, task/none,
 # jobacct_gather/none (no cgroups), no accounting storage (so no sacct: the profile polls with
@@ -20,6 +23,7 @@
 set -euo pipefail
 
 STATE=${EBAJA_SLURM_DIR:-/var/tmp/ebaja-slurm}
+OWNER=${EBAJA_SLURM_OWNER:-manual}
 CONF=/etc/slurm/slurm.conf
 MARK="# written by ebaja-powertrain scripts/slurm_single_node.sh: stop removes it"
 PACKAGES=(slurmctld slurmd slurm-client slurm-wlm-basic-plugins munge)
@@ -125,7 +129,7 @@ cmd_start() {
     [[ $(id -u) == 0 ]] || die "run as root (apt-get, and the daemons run as SlurmUser=root)"
     mkdir -p "$STATE"
     if ours slurmctld >/dev/null && ours slurmd >/dev/null; then
-        say "already running (pids $(ours slurmctld), $(ours slurmd))"
+        say "already running (pids $(ours slurmctld), $(ours slurmd)), started by '$(cat "$STATE/owner" 2>/dev/null)': used as it is"
         return 0
     fi
     install_packages
@@ -142,11 +146,17 @@ cmd_start() {
         sleep 0.5
     done
     [[ $state == idle ]] || die "the node is '${state:-not reported}' after 60 s; see $STATE/slurmctld.log, $STATE/slurmd.log"
+    echo "$OWNER" >"$STATE/owner"
     say "up in $((SECONDS - t0)) s ($((SECONDS - t1)) s after the install): $(sinfo -h -o '%P %D node(s) %c CPUs %m MB %t')"
 }
 
 cmd_stop() {
-    local t0=$SECONDS pid stopped=()
+    local t0=$SECONDS pid stopped=() owner
+    owner=$(cat "$STATE/owner" 2>/dev/null || true)
+    if [[ -n $owner && $owner != "$OWNER" ]] && ours slurmctld >/dev/null; then
+        say "left running: started by '$owner', not by this caller ('$OWNER'; EBAJA_SLURM_OWNER=$owner stops it)"
+        return 0
+    fi
     # the cluster's own jobs first (all of them are this cluster's: it is ours), so no job step outlives slurmd
     if ours slurmctld >/dev/null; then
         local jobs
@@ -176,6 +186,7 @@ cmd_stop() {
     if [[ -e $CONF ]] && grep -qF "$MARK" "$CONF"; then
         rm -f "$CONF"
     fi
+    rm -f "$STATE/owner"
     say "stopped ${stopped[*]:-nothing (none of its daemons ran)} in $((SECONDS - t0)) s"
 }
 
