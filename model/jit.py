@@ -20,10 +20,19 @@ holds, ``model/__pycache__/numba/<cpu name>-<features digest>/`` (in
 ``~/.cache/ebaja-powertrain/numba/`` where the checkout is read-only); nodes of
 one CPU kind share theirs, and whatever they race on is compiled for them.
 ``NUMBA_CACHE_DIR``, when set, is used as it is.
+
+**The cache, per version of the model's code.** numba checks a cached
+function against its own file only: ``timeloop._loop`` compiles the battery's,
+the motor's and every other module's kernels into itself, and an edit to
+``battery.py`` alone would leave the cached loop running the old cell step
+(numba's documented limit). So the per-CPU folder has a subfolder per digest
+of every ``model/*.py``; an edit anywhere in the model compiles afresh, and
+only the newest few subfolders are kept.
 """
 
 import hashlib
 import os
+import shutil
 
 from numba import config, njit, types
 from numba.extending import intrinsic
@@ -40,17 +49,48 @@ def cpu_key() -> str:
     return f"{safe}-{hashlib.sha256(features.encode()).hexdigest()[:8]}"
 
 
-def cache_dir() -> str:
-    """Where the compiled kernels of this CPU are cached (see the module's docstring)."""
-    pycache = os.path.join(os.path.dirname(os.path.abspath(__file__)), "__pycache__")
-    tree = os.path.join(pycache, "numba", cpu_key())
+MODEL_DIR = os.path.dirname(os.path.abspath(__file__))
+KEEP_SOURCE_VERSIONS = 4  # cache subfolders kept per CPU: a few checkouts' worth when switching branches
+
+
+def sources_key() -> str:
+    """A digest of every module of the model (name and bytes): the version of the code the kernels compile."""
+    digest = hashlib.sha256()
+    for name in sorted(n for n in os.listdir(MODEL_DIR) if n.endswith(".py")):
+        with open(os.path.join(MODEL_DIR, name), "rb") as f:
+            digest.update(name.encode() + b"\0" + f.read() + b"\0")
+    return "src-" + digest.hexdigest()[:12]
+
+
+def _prune(cpu_tree: str, keep: str) -> None:
+    """Remove all but the newest KEEP_SOURCE_VERSIONS source subfolders of a CPU's folder (keep is kept)."""
     try:
-        os.makedirs(tree, exist_ok=True)
-        if os.access(tree, os.W_OK):
-            return tree
+        versions = [e for e in os.scandir(cpu_tree) if e.is_dir() and e.name.startswith("src-") and e.name != keep]
+        versions.sort(key=lambda e: e.stat().st_mtime, reverse=True)
     except OSError:
-        pass
-    return os.path.join(os.path.expanduser("~"), ".cache", "ebaja-powertrain", "numba", cpu_key())
+        return
+    for old in versions[KEEP_SOURCE_VERSIONS - 1 :]:
+        shutil.rmtree(old.path, ignore_errors=True)
+
+
+def cache_dir() -> str:
+    """Where the compiled kernels of this CPU and this version of the model are cached (the module's docstring)."""
+    src = sources_key()
+    home = os.path.join(os.path.expanduser("~"), ".cache", "ebaja-powertrain")
+    for root in (os.path.join(MODEL_DIR, "__pycache__"), home):
+        cpu_tree = os.path.join(root, "numba", cpu_key())
+        tree = os.path.join(cpu_tree, src)
+        try:
+            fresh = not os.path.isdir(tree)
+            os.makedirs(tree, exist_ok=True)
+            if not os.access(tree, os.W_OK):
+                continue
+        except OSError:
+            continue
+        if fresh:
+            _prune(cpu_tree, src)
+        return tree
+    return tree
 
 
 # Set before any kernel below is decorated: numba picks a function's cache folder when it is defined.

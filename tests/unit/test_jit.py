@@ -14,7 +14,9 @@ def test_the_kernels_are_cached_in_a_folder_named_by_the_cpu_numba_compiles_for(
 
     key = jit.cpu_key()
     assert key.startswith(binding.get_host_cpu_name() + "-") and os.sep not in key
-    assert jit.config.CACHE_DIR.endswith(os.path.join("numba", key)) or os.environ.get("NUMBA_CACHE_DIR")
+    assert jit.config.CACHE_DIR.endswith(os.path.join("numba", key, jit.sources_key())) or os.environ.get(
+        "NUMBA_CACHE_DIR"
+    )
     path = timeloop._loop._cache._cache_path  # the folder numba chose when the kernel was defined
     assert path.startswith(jit.config.CACHE_DIR + os.sep)
 
@@ -30,5 +32,35 @@ def _cache_dir(**env):
 def test_another_cpu_gets_another_cache_folder_and_numba_cache_dir_is_kept_as_set(tmp_path):
     mine = _cache_dir()
     other = _cache_dir(NUMBA_CPU_NAME="generic")  # numba then compiles for a generic x86-64 / aarch64 CPU
-    assert other != mine and os.path.basename(other).startswith("generic-")
+    assert other != mine and os.path.basename(os.path.dirname(other)).startswith("generic-")
     assert _cache_dir(NUMBA_CACHE_DIR=str(tmp_path)) == str(tmp_path)
+
+
+def _model_copy(tmp_path, monkeypatch):
+    for name in os.listdir(jit.MODEL_DIR):
+        if name.endswith(".py"):
+            with open(os.path.join(jit.MODEL_DIR, name), "rb") as f:
+                (tmp_path / name).write_bytes(f.read())
+    monkeypatch.setattr(jit, "MODEL_DIR", str(tmp_path))
+
+
+def test_an_edit_to_any_model_module_gets_the_kernels_a_new_cache_folder(tmp_path, monkeypatch):
+    # numba checks a cached kernel against its own file only, and the loop compiles battery.py's into itself
+    _model_copy(tmp_path, monkeypatch)
+    before = jit.sources_key()
+    assert jit.sources_key() == before
+    battery = tmp_path / "battery.py"
+    battery.write_bytes(battery.read_bytes() + b"\n# an edit\n")
+    assert jit.sources_key() != before
+
+
+def test_only_the_newest_source_versions_are_kept_in_a_cpu_folder(tmp_path):
+    for n in range(jit.KEEP_SOURCE_VERSIONS + 3):
+        folder = tmp_path / f"src-{n:012d}"
+        folder.mkdir()
+        os.utime(folder, (1_000_000 + n, 1_000_000 + n))
+    (tmp_path / "unrelated").mkdir()
+    jit._prune(str(tmp_path), keep="src-000000000000")
+    left = sorted(p.name for p in tmp_path.iterdir())
+    newest = [f"src-{n:012d}" for n in range(4, jit.KEEP_SOURCE_VERSIONS + 3)]
+    assert left == ["src-000000000000", *newest, "unrelated"]
