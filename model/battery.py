@@ -81,7 +81,9 @@ class StepCoefficients(NamedTuple):
     a: np.ndarray  # (G, P) exp(-dt/tau)
     ocv: np.ndarray  # (G, P) V
     i: np.ndarray  # (G, P) A, cell current of the step (written by advance)
-    docv_dt: np.ndarray  # (G, P) V/K, the OCV's temperature slope (battery.thermal, reversible heat)
+    cell_lines: np.ndarray  # (G, P, 10) battery.thermal: each cell's tables at its temperature (thermal.read_tables)
+    line_segment: np.ndarray  # (G, P) int, the SOC segment they were read on
+    line_temperature_k: np.ndarray  # (G, P) K, and the temperature
     e_group: np.ndarray  # (G,) V
     r_group: np.ndarray  # (G,) Ohm
     v_group: np.ndarray  # (G,) V, group terminal voltage of the step (written by advance)
@@ -193,13 +195,16 @@ def initial_state(c: BatteryConfig, p: PackParams) -> PackState:
 
 def work_arrays(p: PackParams) -> StepCoefficients:
     shape = p.capacity_c.shape
-    per_cell = ("e", "inv_r", "r0", "r1", "a", "ocv", "i", "docv_dt")
+    per_cell = ("e", "inv_r", "r0", "r1", "a", "ocv", "i", "line_segment", "line_temperature_k")
     per_module = ("v_module", "charge_module", "t_module")
     size = {
         name: shape if name in per_cell else p.n_modules if name in per_module else shape[0]
         for name in StepCoefficients._fields
     }
-    return StepCoefficients(**{name: np.zeros(n) for name, n in size.items()})
+    size["cell_lines"] = (*shape, thermal.LINE_VALUES)
+    arrays = {name: np.zeros(n) for name, n in size.items()}
+    arrays["line_segment"] = np.zeros(shape, np.int64)
+    return StepCoefficients(**arrays)
 
 
 # --------------------------------------------------------------------------
@@ -264,9 +269,7 @@ def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
     Eq. (8) with the RC voltage of Eq. (9) averaged over the step, so that
     the cell voltage is E_j - r_j i for a constant cell current i.
     """
-    k = 0  # table segment, counted without branches
-    for b in range(1, soc_bp.size - 1):
-        k += s > soc_bp[b]
+    k = thermal.segment(s, soc_bp)
     ocv = lines[0, k] + lines[1, k] * s  # Eq. (10)
     r0 = scale * (lines[2, k] + lines[3, k] * s)
     r1 = scale * (lines[4, k] + lines[5, k] * s)
@@ -284,11 +287,12 @@ def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
 
 
 @inline_cell_kernel
-def _equivalent_at(s, temp, v_rc, scale, soc_bp, t_bp, surface, dt, w, g, j, reversible):
-    """_equivalent at cell temperature temp (K), from the 2-D tables (battery.thermal.model=lumped)."""
-    ocv, r0, r1, tau, docv_dt = thermal.lookup(s, temp, soc_bp, t_bp, surface)
-    r0 *= scale
-    r1 *= scale
+def _equivalent_lines(s, v_rc, scale, dt, cell_lines, w, g, j):
+    """_equivalent from cell (g, j)'s own lines, its tables at its temperature (battery.thermal.model=lumped)."""
+    ocv = cell_lines[g, j, 0] + cell_lines[g, j, 1] * s
+    r0 = scale * (cell_lines[g, j, 2] + cell_lines[g, j, 3] * s)
+    r1 = scale * (cell_lines[g, j, 4] + cell_lines[g, j, 5] * s)
+    tau = cell_lines[g, j, 6] + cell_lines[g, j, 7] * s
     a, gamma = _expm1_ratio(dt / tau)
     e = ocv - gamma * v_rc
     inv_r = 1.0 / (r0 + r1 * (1.0 - gamma))
@@ -298,8 +302,6 @@ def _equivalent_at(s, temp, v_rc, scale, soc_bp, t_bp, surface, dt, w, g, j, rev
     w.r1[g, j] = r1
     w.a[g, j] = a
     w.ocv[g, j] = ocv
-    if reversible:  # only the entropic heat needs it
-        w.docv_dt[g, j] = docv_dt
     return e, inv_r
 
 
@@ -349,9 +351,11 @@ def rest(state, p, dt, w, tp):
                 s = soc_a[g, j]
                 if tp.lumped:
                     temp = state.temperature[g, j]
-                    e, inv_r = _equivalent_at(
-                        s, temp, vrc_a[g, j], r_scale[g, j], p.soc_bp, tp.t_bp, tp.surface, dt, w, g, j, tp.reversible
-                    )
+                    k = thermal.segment(s, p.soc_bp)
+                    thermal.read_tables(k, temp, tp.t_bp, tp.surface, w.cell_lines, g, j)
+                    w.line_segment[g, j] = k
+                    w.line_temperature_k[g, j] = temp
+                    e, inv_r = _equivalent_lines(s, vrc_a[g, j], r_scale[g, j], dt, w.cell_lines, w, g, j)
                     t_g += temp
                     t_lo = min(t_lo, temp)
                     t_hi = max(t_hi, temp)
@@ -610,12 +614,15 @@ def advance_thermal(state, p, dt, w, current, track_cells, tp):
     Each cell's loss over the step heats its thermal mass, exactly
     integrated with the coolant's pull and the conduction to its group's
     mean at the start of the step, and its equivalent for the next step is
-    read from the 2-D tables at its new temperature.
+    read from its lines: its 2-D tables at its temperature, read again when
+    that moves more than the tolerance or the SOC leaves the lines' segment
+    (thermal.read_tables).
     """
     soc_a, vrc_a, thr_a, temp_a = state.soc, state.v_rc, state.throughput, state.temperature
-    e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a, dudt_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i, w.docv_dt
+    e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
+    cl, seg_a, t_ref_a = w.cell_lines, w.line_segment, w.line_temperature_k
     inv_cap, r_scale, soc_bp = p.inv_capacity_per_c, p.r_scale, p.soc_bp
-    t_bp, surface = tp.t_bp, tp.surface
+    t_bp, surface, tolerance = tp.t_bp, tp.surface, tp.tolerance_k
     coolant, decay, gain, k_cell = tp.coolant_k, tp.decay, tp.gain_k_per_w, tp.conductance_cell_w_per_k
     reversible = tp.reversible
     e_g, r_g, v_g, q_g, x_g, t_grp = w.e_group, w.r_group, w.v_group, w.charge_group, w.x_group, w.t_group
@@ -662,15 +669,16 @@ def advance_thermal(state, p, dt, w, current, track_cells, tp):
             ohmic += r0_a[g, j] * i * i
             chem += ocv_a[g, j] * i
             vrc_a[g, j] = v1
-            s = soc_a[g, j] - i * dt * inv_cap[g, j]  # Eq. (11)
+            s0 = soc_a[g, j]
+            s = s0 - i * dt * inv_cap[g, j]  # Eq. (11)
             soc_a[g, j] = s
             if track_cells:
                 i_a[g, j] = i
                 thr_a[g, j] += abs(i) * dt
             t0 = temp_a[g, j]
             q = (ocv_a[g, j] - vg) * i  # the cell's loss: R0 i^2 and what enters its RC branch
-            if reversible:
-                q_rev = -i * t0 * dudt_a[g, j]
+            if reversible:  # dU/dT where the step's OCV was read
+                q_rev = -i * t0 * (cl[g, j, 8] + cl[g, j, 9] * s0)
                 rev += q_rev
                 q += q_rev
             t1 = thermal.step(t0, q + k_cell * (t_mean - t0), coolant, decay, gain)
@@ -679,7 +687,12 @@ def advance_thermal(state, p, dt, w, current, track_cells, tp):
             t_sum += t1
             t_lo = min(t_lo, t1)
             t_hi = max(t_hi, t1)
-            e, inv_r = _equivalent_at(s, t1, v1, r_scale[g, j], soc_bp, t_bp, surface, dt, w, g, j, reversible)
+            k_s = thermal.segment(s, soc_bp)
+            if k_s != seg_a[g, j] or abs(t1 - t_ref_a[g, j]) > tolerance:
+                thermal.read_tables(k_s, t1, t_bp, surface, cl, g, j)
+                seg_a[g, j] = k_s
+                t_ref_a[g, j] = t1
+            e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
             conductance += inv_r
             current_sum += e * inv_r
         # what the group's cells warmed; t_mean is the mean they started from, so their conduction

@@ -264,6 +264,11 @@ class ThermalConfig:
         "conduction of a cell to the mean of its parallel group; 0: none", ge=0
     )
     reversible_heat: bool = required("add the entropic heat -i T dU/dT, with dU/dT from the OCV(SOC, T) table")
+    table_tolerance_k: float = required(
+        "a cell's tables are read again when its temperature has moved this far since they were; 0: every step",
+        ge=0,
+        le=1,
+    )
     derate_start_k: float = required("the BMS starts derating the discharge current at this cell temperature", gt=0)
     derate_end_k: float = required("... and allows none at this one", gt=0)
 

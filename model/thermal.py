@@ -22,6 +22,17 @@ OCV, R0, R1 and tau1 follow the cell's 2-D tables (SOC x T), bilinear
 within each cell of the grid and held at the edges of the temperature range
 (Simscape's table-based battery interpolates the same way, with
 nearest-value extrapolation in T).
+
+**Tables read per cell, when its temperature moves.** At a fixed temperature
+a bilinear table is a line in SOC over each segment of the SOC grid, so every
+cell keeps its four tables as lines (and the OCV's temperature slope), read
+at its temperature T_ref (read_tables()); a step evaluates them as the
+isothermal cell does its 1-D table. They are read again when the cell's SOC
+leaves the segment or its temperature has moved more than
+``battery.thermal.table_tolerance_k`` from T_ref, which bounds the parameters'
+error by the tables' temperature slopes times that tolerance (0: read every
+step, the exact bilinear lookup). The temperatures themselves, the heat and
+the energy balance are integrated every step, exactly as before.
 """
 
 from __future__ import annotations
@@ -49,6 +60,10 @@ class ThermalParams(NamedTuple):
     reversible: bool
     derate_start_k: float
     derate_end_k: float
+    tolerance_k: float  # a cell's tables are read again when its temperature moves this far from where they were
+
+
+LINE_VALUES = 10  # per cell: (A, B) of OCV, R0, R1, tau1 (f = A + B s at its temperature), and of dOCV/dT
 
 
 def bilinear_surface(cell: CellConfig) -> np.ndarray:
@@ -95,6 +110,7 @@ def params(c: BatteryConfig, dt: float) -> ThermalParams:
         reversible=t.reversible_heat,
         derate_start_k=t.derate_start_k,
         derate_end_k=t.derate_end_k,
+        tolerance_k=t.table_tolerance_k,
     )
 
 
@@ -105,25 +121,52 @@ def step(t0, source_w, coolant_k, decay, gain_k_per_w):
 
 
 @inline_cell_kernel
-def lookup(s, temp, soc_bp, t_bp, surface):
-    """(OCV, R0, R1, tau1, dOCV/dT) of a cell at SOC s and temperature temp (K), from the 2-D tables."""
+def segment(s, soc_bp):
+    """The SOC table's segment that holds s, counted without branches (0 to len(soc_bp) - 2)."""
     k = 0
     for b in range(1, soc_bp.size - 1):
         k += s > soc_bp[b]
+    return k
+
+
+@inline_cell_kernel
+def _grid_cell(k, temp, t_bp):
+    """(offset of the surface's grid cell for SOC segment k at temp, temp held to the range, whether it was inside)."""
     n_t = t_bp.size
     t = min(max(temp, t_bp[0]), t_bp[n_t - 1])  # held at the edges of the range, as Simscape's "nearest"
     m = 0
     for b in range(1, n_t - 1):
         m += t > t_bp[b]
-    c = (k * (n_t - 1) + m) * 16
+    return (k * (n_t - 1) + m) * 16, t, t == temp
+
+
+@inline_cell_kernel
+def lookup(s, temp, soc_bp, t_bp, surface):
+    """(OCV, R0, R1, tau1, dOCV/dT) of a cell at SOC s and temperature temp (K), from the 2-D tables: exact."""
+    c, t, inside = _grid_cell(segment(s, soc_bp), temp, t_bp)
     st = s * t
     ocv = surface[c] + surface[c + 1] * s + surface[c + 2] * t + surface[c + 3] * st
     r0 = surface[c + 4] + surface[c + 5] * s + surface[c + 6] * t + surface[c + 7] * st
     r1 = surface[c + 8] + surface[c + 9] * s + surface[c + 10] * t + surface[c + 11] * st
     tau = surface[c + 12] + surface[c + 13] * s + surface[c + 14] * t + surface[c + 15] * st
     # beyond the range the tables are held, so the OCV no longer changes with T
-    docv_dt = surface[c + 2] + surface[c + 3] * s if t == temp else 0.0
+    docv_dt = surface[c + 2] + surface[c + 3] * s if inside else 0.0
     return ocv, r0, r1, tau, docv_dt
+
+
+@inline_cell_kernel
+def read_tables(k, temp, t_bp, surface, cell_lines, g, j):
+    """Write cell (g, j)'s tables at temperature temp, on SOC segment k, as lines f = A + B s into cell_lines[g, j].
+
+    c0 + c1 s + c2 T + c3 s T at T fixed is (c0 + c2 T) + (c1 + c3 T) s; the
+    OCV's slope in T, c2 + c3 s, is kept as a line too (zero beyond the range).
+    """
+    c, t, inside = _grid_cell(k, temp, t_bp)
+    for q in range(4):
+        cell_lines[g, j, 2 * q] = surface[c + 4 * q] + surface[c + 4 * q + 2] * t
+        cell_lines[g, j, 2 * q + 1] = surface[c + 4 * q + 1] + surface[c + 4 * q + 3] * t
+    cell_lines[g, j, 8] = surface[c + 2] if inside else 0.0
+    cell_lines[g, j, 9] = surface[c + 3] if inside else 0.0
 
 
 @kernel

@@ -105,6 +105,49 @@ def test_conduction_inside_a_group_moves_heat_from_the_hot_cells_to_the_cold():
     assert state.temperature.sum() == pytest.approx(total, rel=1e-12)
 
 
+def _stepped_cell(tolerance_k, steps=1200, current=10.0):
+    """One adiabatic cell on the default tables at 2C, checked after every step against its exact tables."""
+    _, p, tp, state, w = pack(
+        *ONE_CELL, "battery.thermal.coolant_conductance_w_per_k=0", f"battery.thermal.table_tolerance_k={tolerance_k}"
+    )
+    for _ in range(steps):
+        battery.advance_thermal(state, p, 0.1, w, current, False, tp)
+        s, t = state.soc[0, 0], state.temperature[0, 0]
+        yield s, t, w, thermal.lookup(s, w.line_temperature_k[0, 0], p.soc_bp, tp.t_bp, tp.surface), p, tp
+
+
+def test_a_cells_parameters_are_its_tables_at_a_temperature_within_the_tolerance_of_its_own():
+    for _s, t, w, exact, *_ in _stepped_cell(0.001):
+        assert abs(t - w.line_temperature_k[0, 0]) <= 0.001
+        assert w.ocv[0, 0] == pytest.approx(exact[0], rel=1e-12)
+        assert w.r0[0, 0] == pytest.approx(exact[1], rel=1e-12)
+        assert w.r1[0, 0] == pytest.approx(exact[2], rel=1e-12)
+    assert t - 293.0 > 0.1  # the cell warmed through many tolerances: its tables were read again and again
+
+
+def test_a_zero_tolerance_reads_the_tables_at_every_step():
+    for s, t, w, _, p, tp in _stepped_cell(0.0, steps=200):
+        ocv, r0, r1, tau, _ = thermal.lookup(s, t, p.soc_bp, tp.t_bp, tp.surface)
+        assert w.line_temperature_k[0, 0] == t
+        assert (w.ocv[0, 0], w.r0[0, 0], w.r1[0, 0]) == pytest.approx((ocv, r0, r1), rel=1e-12)
+
+
+def test_a_run_on_the_default_tolerance_gives_the_figures_of_the_exact_tables():
+    # a pack that warms: 4P, half the cooling; the tolerance moves its figures by rounding only
+    stressed = ("battery.thermal.model=lumped", "battery.cells_in_parallel=4", "sim.duration_s=300")
+    exact = model.simulate(cfg(*stressed, "battery.thermal.table_tolerance_k=0")).summary
+    default = model.simulate(cfg(*stressed)).summary
+    assert default["cell_temperature_peak_k"] - 293.0 > 0.05
+    assert default["energy_kwh"] == pytest.approx(exact["energy_kwh"], rel=1e-9)
+    assert default["cell_temperature_peak_k"] == pytest.approx(exact["cell_temperature_peak_k"], abs=1e-6)
+    assert default["soc_final"] == pytest.approx(exact["soc_final"], abs=1e-9)
+
+
+def test_a_table_tolerance_out_of_range_is_refused_naming_it():
+    with pytest.raises(ConfigError, match=r"battery.thermal.table_tolerance_k"):
+        to_config(cfg("battery.thermal.model=lumped", "battery.thermal.table_tolerance_k=-0.1"))
+
+
 def test_the_2d_tables_give_the_published_values_at_their_breakpoints():
     c = to_config(cfg("battery.thermal.model=lumped")).battery
     p, tp = battery.params(c, 0.1), thermal.params(c, 0.1)

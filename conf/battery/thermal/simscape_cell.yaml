@@ -16,5 +16,12 @@ cell_to_cell_conductance_w_per_k: 0.0   # conduction between the cells of a grou
 # The entropic heat -i T dU/dT: off, because dU/dT here would come from the
 # Simscape table's OCV(T), whose 10 mV steps are not a measured entropic coefficient.
 reversible_heat: false
+# The 2-D tables are read into a line in SOC per cell at its temperature, and read
+# again when the cell has warmed or cooled this much since (or its SOC left the
+# line's segment): the steepest table, R1 at 278-293 K, moves 0.02 % per mK, so
+# 1 mK holds every parameter within 0.02 % of the exact lookup, and a pack that
+# barely warms (the paper's, 0.05 K in 4 h) reads its tables almost never.
+# 0 reads them every step.
+table_tolerance_k: 0.001
 derate_start_k: 318.15            # 45 degC: the BMS starts cutting the discharge current
 derate_end_k: 333.15              # 60 degC: none allowed (the usual Li-ion discharge limit)
