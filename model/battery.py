@@ -263,17 +263,12 @@ def _expm1_ratio(x):
 
 
 @inline_cell_kernel
-def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
-    """Write cell (g, j)'s Thevenin equivalent for a step of dt into w; return (E_j, 1/r_j).
+def _store_equivalent(ocv, r0, r1, tau, v_rc, dt, w, g, j):
+    """Write the Thevenin equivalent of cell (g, j), of these parameters, for a step of dt into w; return (E_j, 1/r_j).
 
     Eq. (8) with the RC voltage of Eq. (9) averaged over the step, so that
     the cell voltage is E_j - r_j i for a constant cell current i.
     """
-    k = thermal.segment(s, soc_bp)
-    ocv = lines[0, k] + lines[1, k] * s  # Eq. (10)
-    r0 = scale * (lines[2, k] + lines[3, k] * s)
-    r1 = scale * (lines[4, k] + lines[5, k] * s)
-    tau = lines[6, k] + lines[7, k] * s
     a, gamma = _expm1_ratio(dt / tau)  # gamma: step-average of the free RC decay
     e = ocv - gamma * v_rc
     inv_r = 1.0 / (r0 + r1 * (1.0 - gamma))
@@ -287,22 +282,24 @@ def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
 
 
 @inline_cell_kernel
+def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
+    """_store_equivalent of cell (g, j) at SOC s, from the pack's 1-D tables (the paper's isothermal cell)."""
+    k = thermal.segment(s, soc_bp)
+    ocv = lines[0, k] + lines[1, k] * s  # Eq. (10)
+    r0 = scale * (lines[2, k] + lines[3, k] * s)
+    r1 = scale * (lines[4, k] + lines[5, k] * s)
+    tau = lines[6, k] + lines[7, k] * s
+    return _store_equivalent(ocv, r0, r1, tau, v_rc, dt, w, g, j)
+
+
+@inline_cell_kernel
 def _equivalent_lines(s, v_rc, scale, dt, cell_lines, w, g, j):
-    """_equivalent from cell (g, j)'s own lines, its tables at its temperature (battery.thermal.model=lumped)."""
+    """_store_equivalent from cell (g, j)'s own lines, its tables at its temperature (battery.thermal.model=lumped)."""
     ocv = cell_lines[g, j, 0] + cell_lines[g, j, 1] * s
     r0 = scale * (cell_lines[g, j, 2] + cell_lines[g, j, 3] * s)
     r1 = scale * (cell_lines[g, j, 4] + cell_lines[g, j, 5] * s)
     tau = cell_lines[g, j, 6] + cell_lines[g, j, 7] * s
-    a, gamma = _expm1_ratio(dt / tau)
-    e = ocv - gamma * v_rc
-    inv_r = 1.0 / (r0 + r1 * (1.0 - gamma))
-    w.e[g, j] = e
-    w.inv_r[g, j] = inv_r
-    w.r0[g, j] = r0
-    w.r1[g, j] = r1
-    w.a[g, j] = a
-    w.ocv[g, j] = ocv
-    return e, inv_r
+    return _store_equivalent(ocv, r0, r1, tau, v_rc, dt, w, g, j)
 
 
 @inline_kernel
@@ -500,247 +497,179 @@ def soc_limits(state, p, dt, w, i_min, i_max, why):
     return min(i_min, 0.0), max(i_max, 0.0), why
 
 
-@cell_kernel
-def advance(state, p, dt, w, current, track_cells):
-    """Apply pack current for one step, then prepare every cell's equivalent for the next.
+def _pack_step(lumped):
+    """The pack's step, advance() (isothermal, the paper's) or advance_thermal() (lumped: lumped=True).
 
-    Returns a PackStep: the terminal voltage of this step, the pack's
-    equivalent, SOC and voltage bounds for the next, the step's energies and
-    its extreme group voltages. Group and module voltages and charges of the
-    step are left in w, and with track_cells each cell's current and its
-    charge throughput (what only the record of every cell needs). A group
-    carries the pack current plus what the balancing draws from it, w.x_group
-    (zero without balancing).
-
-    Advancing and preparing in one pass reads each cell's state once, and
-    what the record and the next step's limits need of each group is summed
-    in the same pass, while the group is at hand. Only what needs each cell
-    stays in the cell loop: the polarisation is what the cells release less
-    what reaches their groups' terminals and less R0 i^2, which the exact RC
-    step makes equal to int v_rc i dt; a group's charge follows from its
-    current alone, since its cells' currents add up to it.
+    One source compiled twice: lumped is a constant of each compiled
+    function, so the isothermal one has none of the thermal lines, not even a
+    branch, and runs as fast as it did alone.
     """
-    soc_a, vrc_a, thr_a = state.soc, state.v_rc, state.throughput
-    e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
-    inv_cap, r_scale, soc_bp, lines = p.inv_capacity_per_c, p.r_scale, p.soc_bp, p.lines
-    e_g, r_g, v_g, q_g, x_g = w.e_group, w.r_group, w.v_group, w.charge_group, w.x_group
-    n_p = soc_a.shape[1]
-    gpm = p.groups_per_module
-    v_cells = 0.0
-    e_next = 0.0
-    r_next = p.r_wire_ohm
-    q_all = 0.0
-    ohmic = 0.0
-    chem = 0.0
-    balancing = 0.0
-    i_max = math.inf
-    i_min = -math.inf
-    v_lo = math.inf
-    v_hi = -math.inf
-    m = 0  # the module of group g; one loop over the groups, g from 0, so that no index can be negative
-    k = 0  # g's place in its module
-    v_mod = 0.0
-    q_mod = 0.0
-    for g in range(e_g.size):
-        i_group = current + x_g[g]
-        vg = e_g[g] - r_g[g] * i_group
-        v_g[g] = vg
-        v_cells += vg
-        v_mod += vg
-        v_lo = min(v_lo, vg)
-        v_hi = max(v_hi, vg)
-        balancing += vg * x_g[g]
-        conductance = 0.0
-        current_sum = 0.0
-        for j in range(n_p):
-            i = (e_a[g, j] - vg) * inv_r_a[g, j]
-            v_inf = r1_a[g, j] * i
-            v1 = v_inf + (vrc_a[g, j] - v_inf) * a_a[g, j]  # Eq. (9), exact for constant i
-            ohmic += r0_a[g, j] * i * i
-            chem += ocv_a[g, j] * i
-            vrc_a[g, j] = v1
-            s = soc_a[g, j] - i * dt * inv_cap[g, j]  # Eq. (11)
-            soc_a[g, j] = s
-            if track_cells:
-                i_a[g, j] = i
-                thr_a[g, j] += abs(i) * dt
-            e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
-            conductance += inv_r
-            current_sum += e * inv_r
-        charge = q_g[g] - i_group * dt
-        q_g[g] = charge
-        q_mod += charge
-        rg = 1.0 / conductance
-        eg = current_sum / conductance
-        r_g[g] = rg
-        e_g[g] = eg
-        e_next += eg
-        r_next += rg
-        i_max, i_min = _voltage_bounds(eg, rg, p.v_min_v, p.v_max_v, i_max, i_min)
-        k += 1
-        if k == gpm:
-            w.v_module[m] = v_mod
-            w.charge_module[m] = q_mod
-            q_all += q_mod
-            v_mod = 0.0
-            q_mod = 0.0
-            k = 0
-            m += 1
-    return PackStep(
-        v_cells - current * p.r_wire_ohm,
-        e_next,
-        r_next,
-        q_all / p.pack_capacity_c,
-        ohmic * dt,
-        (chem - current * v_cells - balancing - ohmic) * dt,
-        chem * dt,
-        i_max,
-        i_min,
-        v_lo,
-        v_hi,
-        balancing * dt,
-        0.0,
-        0.0,
-        0.0,
-        math.nan,
-        math.nan,
-    )
+
+    @cell_kernel
+    def step(state, p, dt, w, current, track_cells, tp):
+        soc_a, vrc_a, thr_a, temp_a = state.soc, state.v_rc, state.throughput, state.temperature
+        e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
+        cl, seg_a, t_ref_a = w.cell_lines, w.line_segment, w.line_temperature_k
+        inv_cap, r_scale, soc_bp, lines = p.inv_capacity_per_c, p.r_scale, p.soc_bp, p.lines
+        e_g, r_g, v_g, q_g, x_g, t_grp = w.e_group, w.r_group, w.v_group, w.charge_group, w.x_group, w.t_group
+        t_bp, surface, tolerance, reversible = tp.t_bp, tp.surface, tp.tolerance_k, tp.reversible
+        coolant, decay, gain, k_cell = tp.coolant_k, tp.decay, tp.gain_k_per_w, tp.conductance_cell_w_per_k
+        n_p = soc_a.shape[1]
+        gpm = p.groups_per_module
+        v_cells = 0.0
+        e_next = 0.0
+        r_next = p.r_wire_ohm
+        q_all = 0.0
+        ohmic = 0.0
+        chem = 0.0
+        balancing = 0.0
+        heat = 0.0
+        rev = 0.0
+        warming = 0.0
+        i_max = math.inf
+        i_min = -math.inf
+        v_lo = math.inf
+        v_hi = -math.inf
+        t_lo = math.inf
+        t_hi = -math.inf
+        m = 0  # the module of group g; one loop over the groups, g from 0, so that no index can be negative
+        k = 0  # g's place in its module
+        v_mod = 0.0
+        q_mod = 0.0
+        t_mod = 0.0
+        for g in range(e_g.size):
+            i_group = current + x_g[g]
+            vg = e_g[g] - r_g[g] * i_group
+            v_g[g] = vg
+            v_cells += vg
+            v_mod += vg
+            v_lo = min(v_lo, vg)
+            v_hi = max(v_hi, vg)
+            balancing += vg * x_g[g]
+            t_mean = t_grp[g]
+            conductance = 0.0
+            current_sum = 0.0
+            t_sum = 0.0
+            for j in range(n_p):
+                i = (e_a[g, j] - vg) * inv_r_a[g, j]
+                v_inf = r1_a[g, j] * i
+                v1 = v_inf + (vrc_a[g, j] - v_inf) * a_a[g, j]  # Eq. (9), exact for constant i
+                ohmic += r0_a[g, j] * i * i
+                chem += ocv_a[g, j] * i
+                vrc_a[g, j] = v1
+                s0 = soc_a[g, j]
+                s = s0 - i * dt * inv_cap[g, j]  # Eq. (11)
+                soc_a[g, j] = s
+                if track_cells:
+                    i_a[g, j] = i
+                    thr_a[g, j] += abs(i) * dt
+                if lumped:
+                    t0 = temp_a[g, j]
+                    q = (ocv_a[g, j] - vg) * i  # the cell's loss: R0 i^2 and what enters its RC branch
+                    if reversible:  # dU/dT where the step's OCV was read
+                        q_rev = -i * t0 * (cl[g, j, 8] + cl[g, j, 9] * s0)
+                        rev += q_rev
+                        q += q_rev
+                    t1 = thermal.step(t0, q + k_cell * (t_mean - t0), coolant, decay, gain)
+                    temp_a[g, j] = t1
+                    heat += q
+                    t_sum += t1
+                    t_lo = min(t_lo, t1)
+                    t_hi = max(t_hi, t1)
+                    k_s = thermal.segment(s, soc_bp)
+                    if k_s != seg_a[g, j] or abs(t1 - t_ref_a[g, j]) > tolerance:
+                        thermal.read_tables(k_s, t1, t_bp, surface, cl, g, j)
+                        seg_a[g, j] = k_s
+                        t_ref_a[g, j] = t1
+                    e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
+                else:
+                    e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
+                conductance += inv_r
+                current_sum += e * inv_r
+            if lumped:
+                # what the group's cells warmed; t_mean is the mean they started from, so their conduction
+                # flows, k (t_mean - t0), sum to zero and move no heat in or out of the group
+                warming += t_sum - t_mean * n_p
+                t_grp[g] = t_sum / n_p
+                t_mod += t_sum
+            charge = q_g[g] - i_group * dt
+            q_g[g] = charge
+            q_mod += charge
+            rg = 1.0 / conductance
+            eg = current_sum / conductance
+            r_g[g] = rg
+            e_g[g] = eg
+            e_next += eg
+            r_next += rg
+            i_max, i_min = _voltage_bounds(eg, rg, p.v_min_v, p.v_max_v, i_max, i_min)
+            k += 1
+            if k == gpm:
+                w.v_module[m] = v_mod
+                w.charge_module[m] = q_mod
+                if lumped:
+                    w.t_module[m] = t_mod / (gpm * n_p)
+                q_all += q_mod
+                v_mod = 0.0
+                q_mod = 0.0
+                t_mod = 0.0
+                k = 0
+                m += 1
+        if not lumped:
+            t_lo = t_hi = math.nan
+        return PackStep(
+            v_cells - current * p.r_wire_ohm,
+            e_next,
+            r_next,
+            q_all / p.pack_capacity_c,
+            ohmic * dt,
+            (chem - current * v_cells - balancing - ohmic) * dt,
+            chem * dt,
+            i_max,
+            i_min,
+            v_lo,
+            v_hi,
+            balancing * dt,
+            (heat - rev) * dt,
+            rev * dt,
+            # C dT = (sources) dt - what the coolant took, exactly for the exponential step
+            heat * dt - tp.heat_capacity_j_per_k * warming,
+            t_lo,
+            t_hi,
+        )
+
+    return step
 
 
-@cell_kernel
-def advance_thermal(state, p, dt, w, current, track_cells, tp):
-    """advance() with a temperature per cell (battery.thermal.model=lumped; see model/thermal.py).
+advance = _pack_step(False)
+advance.__doc__ = """Apply pack current for one step, then prepare every cell's equivalent for the next.
 
-    Each cell's loss over the step heats its thermal mass, exactly
-    integrated with the coolant's pull and the conduction to its group's
-    mean at the start of the step, and its equivalent for the next step is
-    read from its lines: its 2-D tables at its temperature, read again when
-    that moves more than the tolerance or the SOC leaves the lines' segment
-    (thermal.read_tables).
-    """
-    soc_a, vrc_a, thr_a, temp_a = state.soc, state.v_rc, state.throughput, state.temperature
-    e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
-    cl, seg_a, t_ref_a = w.cell_lines, w.line_segment, w.line_temperature_k
-    inv_cap, r_scale, soc_bp = p.inv_capacity_per_c, p.r_scale, p.soc_bp
-    t_bp, surface, tolerance = tp.t_bp, tp.surface, tp.tolerance_k
-    coolant, decay, gain, k_cell = tp.coolant_k, tp.decay, tp.gain_k_per_w, tp.conductance_cell_w_per_k
-    reversible = tp.reversible
-    e_g, r_g, v_g, q_g, x_g, t_grp = w.e_group, w.r_group, w.v_group, w.charge_group, w.x_group, w.t_group
-    n_p = soc_a.shape[1]
-    gpm = p.groups_per_module
-    v_cells = 0.0
-    e_next = 0.0
-    r_next = p.r_wire_ohm
-    q_all = 0.0
-    ohmic = 0.0
-    chem = 0.0
-    balancing = 0.0
-    heat = 0.0
-    rev = 0.0
-    warming = 0.0
-    i_max = math.inf
-    i_min = -math.inf
-    v_lo = math.inf
-    v_hi = -math.inf
-    t_lo = math.inf
-    t_hi = -math.inf
-    m = 0
-    k = 0
-    v_mod = 0.0
-    q_mod = 0.0
-    t_mod = 0.0
-    for g in range(e_g.size):
-        i_group = current + x_g[g]
-        vg = e_g[g] - r_g[g] * i_group
-        v_g[g] = vg
-        v_cells += vg
-        v_mod += vg
-        v_lo = min(v_lo, vg)
-        v_hi = max(v_hi, vg)
-        balancing += vg * x_g[g]
-        t_mean = t_grp[g]
-        conductance = 0.0
-        current_sum = 0.0
-        t_sum = 0.0
-        for j in range(n_p):
-            i = (e_a[g, j] - vg) * inv_r_a[g, j]
-            v_inf = r1_a[g, j] * i
-            v1 = v_inf + (vrc_a[g, j] - v_inf) * a_a[g, j]  # Eq. (9), exact for constant i
-            ohmic += r0_a[g, j] * i * i
-            chem += ocv_a[g, j] * i
-            vrc_a[g, j] = v1
-            s0 = soc_a[g, j]
-            s = s0 - i * dt * inv_cap[g, j]  # Eq. (11)
-            soc_a[g, j] = s
-            if track_cells:
-                i_a[g, j] = i
-                thr_a[g, j] += abs(i) * dt
-            t0 = temp_a[g, j]
-            q = (ocv_a[g, j] - vg) * i  # the cell's loss: R0 i^2 and what enters its RC branch
-            if reversible:  # dU/dT where the step's OCV was read
-                q_rev = -i * t0 * (cl[g, j, 8] + cl[g, j, 9] * s0)
-                rev += q_rev
-                q += q_rev
-            t1 = thermal.step(t0, q + k_cell * (t_mean - t0), coolant, decay, gain)
-            temp_a[g, j] = t1
-            heat += q
-            t_sum += t1
-            t_lo = min(t_lo, t1)
-            t_hi = max(t_hi, t1)
-            k_s = thermal.segment(s, soc_bp)
-            if k_s != seg_a[g, j] or abs(t1 - t_ref_a[g, j]) > tolerance:
-                thermal.read_tables(k_s, t1, t_bp, surface, cl, g, j)
-                seg_a[g, j] = k_s
-                t_ref_a[g, j] = t1
-            e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
-            conductance += inv_r
-            current_sum += e * inv_r
-        # what the group's cells warmed; t_mean is the mean they started from, so their conduction
-        # flows, k (t_mean - t0), sum to zero and move no heat in or out of the group
-        warming += t_sum - t_mean * n_p
-        t_grp[g] = t_sum / n_p
-        t_mod += t_sum
-        charge = q_g[g] - i_group * dt
-        q_g[g] = charge
-        q_mod += charge
-        rg = 1.0 / conductance
-        eg = current_sum / conductance
-        r_g[g] = rg
-        e_g[g] = eg
-        e_next += eg
-        r_next += rg
-        i_max, i_min = _voltage_bounds(eg, rg, p.v_min_v, p.v_max_v, i_max, i_min)
-        k += 1
-        if k == gpm:
-            w.v_module[m] = v_mod
-            w.charge_module[m] = q_mod
-            w.t_module[m] = t_mod / (gpm * n_p)
-            q_all += q_mod
-            v_mod = 0.0
-            q_mod = 0.0
-            t_mod = 0.0
-            k = 0
-            m += 1
-    return PackStep(
-        v_cells - current * p.r_wire_ohm,
-        e_next,
-        r_next,
-        q_all / p.pack_capacity_c,
-        ohmic * dt,
-        (chem - current * v_cells - balancing - ohmic) * dt,
-        chem * dt,
-        i_max,
-        i_min,
-        v_lo,
-        v_hi,
-        balancing * dt,
-        (heat - rev) * dt,
-        rev * dt,
-        # C dT = (sources) dt - what the coolant took, exactly for the exponential step
-        heat * dt - tp.heat_capacity_j_per_k * warming,
-        t_lo,
-        t_hi,
-    )
+Returns a PackStep: the terminal voltage of this step, the pack's
+equivalent, SOC and voltage bounds for the next, the step's energies and
+its extreme group voltages. Group and module voltages and charges of the
+step are left in w, and with track_cells each cell's current and its
+charge throughput (what only the record of every cell needs). A group
+carries the pack current plus what the balancing draws from it, w.x_group
+(zero without balancing). tp, a thermal.ThermalParams, is not used.
+
+Advancing and preparing in one pass reads each cell's state once, and
+what the record and the next step's limits need of each group is summed
+in the same pass, while the group is at hand. Only what needs each cell
+stays in the cell loop: the polarisation is what the cells release less
+what reaches their groups' terminals and less R0 i^2, which the exact RC
+step makes equal to int v_rc i dt; a group's charge follows from its
+current alone, since its cells' currents add up to it.
+"""
+
+advance_thermal = _pack_step(True)
+advance_thermal.__doc__ = """advance() with a temperature per cell (battery.thermal.model=lumped; see model/thermal.py).
+
+Each cell's loss over the step heats its thermal mass, exactly
+integrated with the coolant's pull and the conduction to its group's
+mean at the start of the step, and its equivalent for the next step is
+read from its lines: its 2-D tables at its temperature, read again when
+that moves more than the tolerance or the SOC leaves the lines' segment
+(thermal.read_tables).
+"""
 
 
 def rc_stored_j(state: PackState, p: PackParams, tp: thermal.ThermalParams) -> float:

@@ -420,7 +420,7 @@ def _loop(
         if hp.lumped:
             pack = battery.advance_thermal(state, pp, dt, w, i_step, track_cells, hp)
         else:
-            pack = battery.advance(state, pp, dt, w, i_step, track_cells)
+            pack = battery.advance(state, pp, dt, w, i_step, track_cells, hp)
         e_pack, r_pack, soc_pack = pack.e_pack_v, pack.r_pack_ohm, pack.soc_pack
         power = pack.terminal_v * i_step
         acc.terminal_j += power * dt

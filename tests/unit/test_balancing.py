@@ -8,6 +8,7 @@ from model import ConfigError, balancing, battery, thermal, to_config
 from tests.helpers import cfg
 
 MISMATCH = "battery.imbalance.module_soc_offsets=[0.1,0.05,0.0,-0.05,-0.1]"
+ISO = thermal.params(to_config(cfg()).battery, 0.1)  # the paper's isothermal cells
 
 
 def pack(*overrides, dt=0.1):
@@ -61,7 +62,7 @@ def test_a_groups_charge_follows_the_pack_current_and_the_balancing_draw(mode):
     p, state, w = pack(f"battery.balancing.mode={mode}")
     for n in range(500):
         balancing.plan(state, p, w)
-        battery.advance(state, p, 0.1, w, 40.0 if n % 20 < 12 else -10.0, False)
+        battery.advance(state, p, 0.1, w, 40.0 if n % 20 < 12 else -10.0, False, ISO)
     cells = (state.soc * p.capacity_c).sum(axis=1)
     assert np.allclose(w.charge_group, cells, rtol=0, atol=1e-9 * p.group_capacity_c.max())
 

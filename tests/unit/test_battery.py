@@ -36,7 +36,7 @@ def discharge(p, state, w, current, seconds, dt=0.1):
     t, v = [], []
     for n in range(int(round(seconds / dt))):
         t.append((n + 1) * dt)
-        v.append(battery.advance(state, p, dt, w, current, True).terminal_v)
+        v.append(battery.advance(state, p, dt, w, current, True, ISO).terminal_v)
     return np.array(t), np.array(v)
 
 
@@ -106,7 +106,7 @@ def test_pack_resistance_is_groups_in_series_plus_wiring():
 def test_parallel_cells_share_current_by_their_own_resistance():
     _, p, state, w = pack(*FLAT, "battery.spread.resistance_rel_std=0.1", "battery.spread.seed=3")
     e, r, _ = battery.rest(state, p, 0.1, w, ISO)[1:4]
-    battery.advance(state, p, 0.1, w, 80.0, True)
+    battery.advance(state, p, 0.1, w, 80.0, True, ISO)
     i = w.i[0]
     assert i.sum() == pytest.approx(80.0, rel=1e-12)
     # same OCV and RC state: currents inversely proportional to each cell's resistance
@@ -160,7 +160,7 @@ def test_rc_branch_dissipation_and_storage_follow_the_closed_form():
     battery.rest(state, p, 0.1, w, ISO)[1:4]
     ohmic = polarisation = 0.0
     for _ in range(600):
-        step = battery.advance(state, p, 0.1, w, 5.0, False)
+        step = battery.advance(state, p, 0.1, w, 5.0, False, ISO)
         ohmic += step.cell_ohmic_loss_j
         polarisation += step.cell_polarisation_j
     t, tau, r1, i = 60.0, 40.0, 0.002, 5.0
@@ -181,7 +181,7 @@ def test_a_groups_charge_carried_by_its_current_is_the_sum_of_its_cells_charge()
     )
     battery.rest(state, p, 0.1, w, ISO)[1:4]
     for n in range(3000):
-        battery.advance(state, p, 0.1, w, 120.0 if n % 50 < 30 else -40.0, False)
+        battery.advance(state, p, 0.1, w, 120.0 if n % 50 < 30 else -40.0, False, ISO)
     weighted = (state.soc * p.capacity_c).sum(axis=1) / p.group_capacity_c
     assert np.allclose(w.charge_group / p.group_capacity_c, weighted, rtol=0, atol=1e-12)
 
@@ -226,7 +226,7 @@ def test_a_cell_soc_bound_keeps_every_cell_above_its_minimum():
     )
     i_min, i_max, why = battery.soc_limits(state, p, 0.1, w, i_min, i_max, why)
     assert why == battery.LIMIT_SOC
-    battery.advance(state, p, 0.1, w, i_max, False)
+    battery.advance(state, p, 0.1, w, i_max, False, ISO)
     assert state.soc.min() == pytest.approx(0.0, abs=1e-12)
 
 
@@ -243,7 +243,7 @@ def _spread_pack():
 def test_a_steps_module_sums_and_group_extremes_are_those_of_its_groups(current):
     _, p, state, w = _spread_pack()
     battery.rest(state, p, 0.1, w, ISO)
-    step = battery.advance(state, p, 0.1, w, current, False)
+    step = battery.advance(state, p, 0.1, w, current, False, ISO)
     modules = (p.n_modules, p.groups_per_module)
     assert np.allclose(w.v_module, w.v_group.reshape(modules).sum(axis=1), rtol=1e-14)
     assert np.allclose(w.charge_module, w.charge_group.reshape(modules).sum(axis=1), rtol=1e-14)
@@ -254,7 +254,7 @@ def test_a_steps_module_sums_and_group_extremes_are_those_of_its_groups(current)
 def test_the_voltage_bounds_of_the_next_step_keep_every_group_within_its_voltage_limits():
     _, p, state, w = _spread_pack()
     battery.rest(state, p, 0.1, w, ISO)
-    step = battery.advance(state, p, 0.1, w, 100.0, False)
+    step = battery.advance(state, p, 0.1, w, 100.0, False, ISO)
     # no group below v_min at i_max, none above v_max at i_min, and one group at each
     v_at_max = w.e_group - w.r_group * step.i_max_voltage_a
     v_at_min = w.e_group - w.r_group * step.i_min_voltage_a
