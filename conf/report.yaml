@@ -86,7 +86,14 @@ tyre_figure:
 # drawn from its points' timeseries (rule study_extra_figure, pipelines/event_figures.py).
 extra_figures:
   runs: "Speed and distance against time, a line per point; the dotted lines are the scenario's event distances, a dot where each run passes them."
+  pack: "The pack against time, a line per point: the spread of its module SOCs (the dotted line is the 1 % that counts as balanced), the spread of its cell voltages and, with thermal cells (battery.thermal.model=lumped), the hottest cell's temperature."
   motor_map: "Each point's operating points (shaft speed, torque; one per written step) on the efficiency map of its motor and drive, motoring above zero torque and generating below, inside the envelope (black); the legend gives each run's realised motor-and-drive efficiency."
+
+# Figures a rule of their own draws for a study (from more than its points' timeseries), shown in
+# the study's section when the study is reported: report/figures/study_<study>.<kind>.png.
+rule_figures:
+  soc_estimation:   # pipelines/rules/soc_estimation.smk: the robustness grid and soc_estimation_trace's runs
+    errors: "The worst module's SOC error, EKF against Coulomb counting, both on the modules' measured current and voltage: (a), (b) RMS and maximum error against the current sensor's offset, estimators started at the true SOC, the EKF a line per voltage noise; (c) RMS error with the estimators started 0.2 below the truth; (d) the error against time at an offset of 1 % of 1C (study soc_estimation_trace)."
 
 # How figures are written. Both stamps are fixed so that the same data gives
 # the same bytes: SVG element ids are salted hashes, PDF dates fall back to

@@ -13,7 +13,10 @@
   - ``motor_map`` (:func:`motor_map_figure`): each point's (speed, torque) on
     the efficiency map of its motor and drive, contours of
     tau omega / (tau omega + P_loss) motoring and (|tau omega| - P_loss) /
-    |tau omega| generating, inside the torque envelope.
+    |tau omega| generating, inside the torque envelope;
+  - ``pack`` (:func:`pack_figure`): the spread of the module SOCs and of
+    the cell voltages against time, and the hottest cell with thermal cells
+    (the balancing and thermal studies of issue 13).
 
 Every figure goes through pipelines.figures.save: deterministic bytes, and
 its plotted lines in ``figures/data/<name>.csv``.
@@ -184,6 +187,74 @@ def runs_figure(runs: dict[str, pd.DataFrame], distances_m: list[float], title: 
 
 
 # --------------------------------------------------------------------------
+# the pack's spreads
+
+
+def module_soc_spread(ts: pd.DataFrame) -> np.ndarray:
+    """Highest less lowest module SOC at every row of a timeseries (its module_<m>_soc columns)."""
+    socs = ts[[c for c in ts.columns if c.startswith("module_") and c.endswith("_soc")]].to_numpy()
+    return socs.max(axis=1) - socs.min(axis=1)
+
+
+def _short(label: str) -> str:
+    """A run's label with each key by its last part: cells_in_parallel=4, not battery.cells_in_parallel=4."""
+    return ", ".join(
+        part.split("=", 1)[0].rsplit(".", 1)[-1] + part[part.find("=") :] if "=" in part else part
+        for part in label.split(", ")
+    )
+
+
+def pack_figure(runs: dict[str, pd.DataFrame], title: str, path: str, render: Render) -> None:
+    """Module SOC spread, cell voltage spread and the hottest cell against time, a line per run.
+
+    A panel is drawn where it tells the runs apart: the spreads where some run
+    has one (a balancing study), the hottest cell where the cells have
+    temperatures (battery.thermal.model=lumped); the spreads if neither.
+    """
+    import matplotlib.pyplot as plt
+
+    from model.analytics import BALANCED_SOC_SPREAD
+
+    series = {
+        label: {
+            "soc": module_soc_spread(ts) * 100.0,
+            "voltage": (ts["cell_voltage_max_v"] - ts["cell_voltage_min_v"]).to_numpy() * 1000.0,
+            "temperature": ts["cell_temperature_max_k"].to_numpy() if "cell_temperature_max_k" in ts else None,
+        }
+        for label, ts in runs.items()
+    }
+    thermal = all(s["temperature"] is not None for s in series.values())
+    spread = any(np.nanmax(s["soc"]) > 0.0 or np.nanmax(s["voltage"]) > 0.0 for s in series.values())
+    panels = [*(("soc", "voltage") if spread or not thermal else ()), *(("temperature",) if thermal else ())]
+    ylabels = {
+        "soc": "module SOC spread, max - min (%)",
+        "voltage": "cell voltage spread, max - min (mV)",
+        "temperature": "hottest cell (K)",
+    }
+    t_end = max(ts["time_s"].iloc[-1] for ts in runs.values())
+    scale, unit = (3600.0, "h") if t_end > 7200.0 else (1.0, "s")
+    with plt.rc_context(STYLE):
+        width = 4.5 * len(panels) + 3.5  # and the legend's column on the right
+        fig, axes = plt.subplots(1, len(panels), figsize=(width, 4.2), layout="constrained", squeeze=False)
+        by_panel = dict(zip(panels, axes[0], strict=True))
+        for k, (label, ts) in enumerate(runs.items()):
+            for panel, ax in by_panel.items():
+                ax.plot(ts["time_s"] / scale, series[label][panel], color=f"C{k % 10}", label=_short(label))
+        if "soc" in by_panel:
+            by_panel["soc"].axhline(BALANCED_SOC_SPREAD * 100.0, color="0.4", lw=0.8, ls=":")
+        for panel, ax in by_panel.items():
+            ax.set_ylabel(ylabels[panel])
+            ax.set_xlabel(f"time ({unit})")
+            ax.set_xlim(0.0, t_end / scale)
+            if panel != "temperature":
+                ax.set_ylim(bottom=0.0)
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="outside right center", fontsize=8)
+        fig.suptitle(title, fontsize=10)
+        save(fig, path, render)
+
+
+# --------------------------------------------------------------------------
 # operating points on the motor map
 
 
@@ -278,7 +349,7 @@ def run_study_extra_figure(
     description: str,
     figure_path: str,
 ) -> None:
-    """Rule study_extra_figure: a study's `runs` or `motor_map` figure from its points' timeseries.
+    """Rule study_extra_figure: a study's `runs`, `motor_map` or `pack` figure from its points' timeseries.
 
     timeseries_paths: results/<study>/<point>/timeseries.parquet of each of `points`, in that order;
     axes: the study's axes, whose values label each run."""
@@ -307,13 +378,18 @@ def run_study_extra_figure(
         labelled = {f"{label}: realised {float(eta[label]):.3f}": ts for label, ts in runs.items()}
         motor_map_figure(next(iter(configs.values())), labelled, description, figure_path, render)
         return
-    raise ValueError(f"{kind!r}: not a figure a study may ask for; expected runs or motor_map")
+    if kind == "pack":
+        pack_figure(runs, description, figure_path, render)
+        return
+    raise ValueError(f"{kind!r}: not a figure a study may ask for; expected runs, motor_map or pack")
 
 
 __all__ = [
     "EFFICIENCY_LEVELS",
     "efficiency_map",
+    "module_soc_spread",
     "motor_map_figure",
+    "pack_figure",
     "read_surfaces",
     "run_study_extra_figure",
     "run_tyre_curves",

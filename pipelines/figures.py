@@ -415,9 +415,10 @@ def _figure_legend(fig, grid) -> None:
         for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
             handles.setdefault(label, h)
     if handles:
-        fig.legend(
-            list(handles.values()), list(handles), loc="outside lower center", ncol=min(len(handles), 5), fontsize=8
-        )
+        # as many columns as fit the figure's width (about 0.065 in a character at 8 pt), at most 5
+        fits = int(fig.get_figwidth() / (0.065 * max(len(label) for label in handles) + 0.6))
+        ncol = max(1, min(len(handles), 5, fits))
+        fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=ncol, fontsize=8)
 
 
 def _axis_ticks(ax, which: str, values: list[Any]) -> None:

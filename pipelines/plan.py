@@ -623,9 +623,14 @@ class Plan:
         return {n: s for n, s in self.studies.items() if s.in_report}
 
     def extra_figures(self, reported_only: bool = True) -> list[str]:
-        """The figures the studies ask for beside their own: report/figures/study_<study>.<kind>.png."""
+        """The figures the studies ask for beside their own, and those rules of their own draw for them
+        (conf/report.yaml rule_figures): report/figures/study_<study>.<kind>.png."""
         pool = self.reported if reported_only else self.studies
-        return [extra_figure_path(n, k) for n, s in pool.items() for k in s.extra_figures]
+        return [extra_figure_path(n, k) for n, s in pool.items() for k in self.figure_kinds(n)]
+
+    def figure_kinds(self, study: str) -> list[str]:
+        """The kinds of a study's figures beside its own: its extra_figures, then its rule_figures."""
+        return [*self.studies[study].extra_figures, *self.report.get("rule_figures", {}).get(study, {})]
 
     @property
     def reported_decisions(self) -> dict[str, Any]:

@@ -38,8 +38,9 @@ def _rel(path: str) -> str:
 MAX_INLINE_ROWS = 50
 
 
-def study_info(study) -> dict[str, Any]:
-    """What the report says of a study (a pipelines.studies.Study), as plain data for a rule's params."""
+def study_info(study, figure_kinds: list[str] | None = None) -> dict[str, Any]:
+    """What the report says of a study (a pipelines.studies.Study), as plain data for a rule's params;
+    figure_kinds: its figures beside its own (Plan.figure_kinds), else its extra_figures."""
     design = getattr(study, "design", None)
     return {
         "description": study.description,
@@ -49,7 +50,7 @@ def study_info(study) -> dict[str, Any]:
         "points": len(study.points),
         "values": {a: list(v) for a, v in study.axes.items()},
         "sensitivity": design is not None and design.method is not None,
-        "extra_figures": list(getattr(study, "extra_figures", ())),
+        "extra_figures": list(getattr(study, "extra_figures", ()) if figure_kinds is None else figure_kinds),
     }
 
 
@@ -306,7 +307,10 @@ def run(
     decisions = dict(decisions or {})
     baseline = {n: s for n, s in studies.items() if n in baseline_names}
     others = {n: s for n, s in studies.items() if n not in baseline_names}
-    extra_captions = report_conf["extra_figures"]
+    # the captions of a study's figures beside its own: its kind's, or the one its rule_figures give
+    extra_captions = {**report_conf["extra_figures"]}
+    for kinds in report_conf.get("rule_figures", {}).values():
+        extra_captions.update(kinds)
     text = build(
         tables_by_name,
         by_stem(figures),

@@ -140,7 +140,12 @@ class ReportSettings:
     render: RenderSettings = required("how figures are written")
     tyre_figure: TyreFigure = required("the tyre force against slip on every surface of conf/surface/")
     extra_figures: dict[str, str] = required(
-        "the caption of each figure a study file may ask for (extra_figures: runs, motor_map)"
+        "the caption of each figure a study file may ask for (extra_figures: runs, motor_map, pack)"
+    )
+    rule_figures: dict[str, dict[str, str]] = _f(
+        {},
+        "figures a rule of their own draws for a study, {study: {kind: caption}}: "
+        "report/figures/study_<study>.<kind>.png, shown in the study's section when it is reported",
     )
 
 

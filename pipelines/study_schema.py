@@ -38,8 +38,9 @@ METHODS = ("sobol", "morris")
 # each point's timeseries, or also every cell's states.
 OUTPUTS = ("summary", "timeseries", "cells")
 # Figures a study may ask for beside its own, drawn from its points' timeseries (pipelines/event_figures.py):
-# the runs against time, and the operating points on the motor's efficiency map.
-EXTRA_FIGURES = ("runs", "motor_map")
+# the runs against time, the operating points on the motor's efficiency map, and the pack's spreads
+# (module SOC, cell voltage) and hottest cell against time.
+EXTRA_FIGURES = ("runs", "motor_map", "pack")
 MORRIS_LEVELS = 4  # SALib's default: levels of the Morris grid
 
 
@@ -71,7 +72,7 @@ class StudyFile:
         None, "summary columns its table lists after the axes (default: conf/report.yaml's study_table.columns)"
     )
     extra_figures: list[str] = _f(
-        [], "figures of its points' timeseries beside its own: runs, motor_map (needs outputs: timeseries)"
+        [], "figures of its points' timeseries beside its own: runs, motor_map, pack (needs outputs: timeseries)"
     )
     resources: JobResources = _f(JobResources, "runtime_min, mem_mb: the batch jobs' request on a cluster")
 

@@ -5,14 +5,14 @@
 # (5 mV, the automotive value, to 100 mV; the EKF keeps its tuning of
 # conf/battery/estimator/ekf.yaml, as a BMS would) and the estimators'
 # initial SOC (at the truth, 1.0, or 0.2 below it). 5 x 3 x 2 = 30 runs of
-# the 4 h loop, about 25 s on one core. Out of the paper's baseline and of its
-# rebuild: `snakemake --cores 2 soc_estimation` builds the study, its table
-# and figure, and the figure of pipelines/soc_estimation.py.
+# the 4 h loop, about 25 s on one core. Its figure against the offset and
+# time is conf/report.yaml's rule figure `errors` (pipelines/soc_estimation.py).
 description: "SOC estimation: EKF against Coulomb counting, by current offset, voltage noise and initial SOC (4 h)"
 scenario: soc_estimation_4h
-in_report: false
 mode: product
 axes:
   battery.sensors.current_offset_c_rate: 0, 0.0025, 0.005, 0.01, 0.02
   battery.sensors.voltage_noise_std_v: 0.005, 0.02, 0.1
   battery.estimator.soc_initial: 1.0, 0.8
+figure_columns: [soc_error_rms_cc, soc_error_rms_ekf, soc_error_max_cc, soc_error_max_ekf]
+table_columns: [soc_error_rms_cc, soc_error_max_cc, soc_error_final_cc, soc_error_rms_ekf, soc_error_max_ekf, soc_error_final_ekf]

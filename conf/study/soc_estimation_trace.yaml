@@ -1,12 +1,12 @@
 # The SOC error against time behind panel (d) of report/figures/study_soc_estimation.errors.png:
 # scenario soc_estimation_4h (automotive sensors, a current offset of 1 % of
 # 1C) with the estimators started at the truth and 0.2 below it. Timeseries
-# written every 10 s (about 0.5 MB a point); out of the paper's rebuild, built
-# by `snakemake --cores 2 soc_estimation`.
+# written every 10 s (about 0.5 MB a point).
 description: "SOC estimation against time at a current offset of 1 % of 1C, started at the truth and 0.2 below (4 h)"
 scenario: soc_estimation_4h
-in_report: false
 outputs: timeseries
 timeseries_dt_s: 10.0
 axes:
   battery.estimator.soc_initial: 1.0, 0.8
+figure_columns: [soc_error_rms_cc, soc_error_rms_ekf, soc_error_max_cc, soc_error_max_ekf]
+table_columns: [soc_error_rms_cc, soc_error_max_cc, soc_error_final_cc, soc_error_rms_ekf, soc_error_max_ekf, soc_error_final_ekf]

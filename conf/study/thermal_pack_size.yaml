@@ -4,8 +4,10 @@
 # sweeps the cooling, 0.05 to 0.5 W/K per cell. Thermal mass per cell, the
 # 2-D tables and the BMS derating: conf/battery/thermal/simscape_cell.yaml.
 description: "Cell temperature on the 4 h endurance: parallel cells per group x cooling per cell"
-in_report: false             # outside the paper's rebuild: snakemake --cores 2 report/figures/study_thermal_pack_size.png builds it
 scenario: endurance_4h
+outputs: timeseries
+timeseries_dt_s: 30.0        # 481 rows a point: the hottest cell against time (extra_figures: pack)
+extra_figures: [pack]
 mode: product
 fixed:
   battery.thermal.model: lumped

@@ -1,11 +1,12 @@
 # SOC estimation (issue 13, item 3): the EKF against Coulomb counting, from the studies
 # conf/study/soc_estimation.yaml (the robustness grid) and soc_estimation_trace.yaml (the error
-# against time), both out of the paper's rebuild (in_report: false):
+# against time). The figure is soc_estimation's rule figure (conf/report.yaml rule_figures), so
+# the paper's rebuild draws it and the report shows it in the study's section;
 #
 #     snakemake --cores 2 soc_estimation
 #
-# builds both studies, the figure of pipelines/soc_estimation.py and the study's own table and
-# figure (rule study_report); none of it is part of the baseline the reproducibility check compares.
+# builds just this: both studies, the figure of pipelines/soc_estimation.py and the study's own
+# table and figure (rule study_report).
 
 
 rule soc_estimation_figure:
@@ -18,7 +19,9 @@ rule soc_estimation_figure:
         figure=report(
             "report/figures/study_soc_estimation.errors.png",
             caption="../captions/soc_estimation.rst",
-            category="4. Studies outside the baseline",
+            category=(
+                "3. Studies (baseline)" if "soc_estimation" in BASELINE_STUDIES else "4. Studies outside the baseline"
+            ),
             subcategory="soc_estimation",
         ),
         data=figure_data_path("report/figures/study_soc_estimation.errors.png"),

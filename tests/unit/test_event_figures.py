@@ -111,3 +111,37 @@ def test_the_motor_map_figure_draws_each_runs_points_and_the_envelope(tmp_path):
     data = pd.read_csv(tmp_path / "data" / "map.csv")
     assert {"envelope", "G 5", "G 8"} <= set(data["series"])
     assert data[data["series"] == "G 5"]["y"].tolist() == pytest.approx([20.0] * 101)
+
+
+def _pack_run(soc_spread, temperature=None):
+    t = np.linspace(0.0, 3600.0, 61)
+    columns = {"time_s": t, "cell_voltage_min_v": np.full_like(t, 3.7), "cell_voltage_max_v": 3.7 + 0.5 * soc_spread}
+    for m, offset in enumerate((-0.5, 0.0, 0.5)):
+        columns[f"module_{m + 1}_soc"] = 0.8 + offset * soc_spread * np.exp(-t / 1000.0)
+    if temperature is not None:
+        columns["cell_temperature_max_k"] = temperature + t / 3600.0
+    return pd.DataFrame(columns)
+
+
+def test_the_module_soc_spread_is_the_highest_less_the_lowest_module():
+    ts = _pack_run(0.2)
+    assert event_figures.module_soc_spread(ts) == pytest.approx(0.2 * np.exp(-ts["time_s"] / 1000.0))
+
+
+def test_the_pack_figure_draws_the_spreads_of_a_balancing_study_with_short_labels(tmp_path):
+    runs = {"battery.balancing.mode=none": _pack_run(0.2), "battery.balancing.mode=active": _pack_run(0.0)}
+    event_figures.pack_figure(runs, "balancing", str(tmp_path / "pack.png"), RENDER)
+    data = pd.read_csv(tmp_path / "data" / "pack.csv")
+    assert set(data["series"]) >= {"mode=none", "mode=active"}
+    none = data[(data["series"] == "mode=none")]
+    assert sorted(set(none["panel"])) == [0, 1]  # the SOC spread and the voltage spread; no temperatures, no third
+    assert none[none["panel"] == 0]["y"].iloc[0] == pytest.approx(20.0)  # per cent, at t = 0
+    assert none[none["panel"] == 1]["y"].iloc[0] == pytest.approx(100.0)  # mV
+
+
+def test_the_pack_figure_of_a_thermal_study_without_spreads_draws_the_hottest_cell_alone(tmp_path):
+    runs = {"battery.cells_in_parallel=4": _pack_run(0.0, 294.0), "battery.cells_in_parallel=16": _pack_run(0.0, 293.0)}
+    event_figures.pack_figure(runs, "thermal", str(tmp_path / "pack.png"), RENDER)
+    data = pd.read_csv(tmp_path / "data" / "pack.csv")
+    hot = data[data["series"] == "cells_in_parallel=4"]
+    assert len(hot) == 61 and hot["y"].tolist() == pytest.approx(294.0 + np.linspace(0.0, 1.0, 61))
