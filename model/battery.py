@@ -502,10 +502,12 @@ def _pack_step(lumped):
 
     One source compiled twice: lumped is a constant of each compiled
     function, so the isothermal one has none of the thermal lines, not even a
-    branch, and runs as fast as it did alone.
+    branch, and runs as fast as it did alone. Each is named for what it is
+    before it is compiled: numba files a cached function by its name and
+    line, and two entries of one index written by two processes at once can
+    pair one's key with the other's code.
     """
 
-    @cell_kernel
     def step(state, p, dt, w, current, track_cells, tp):
         soc_a, vrc_a, thr_a, temp_a = state.soc, state.v_rc, state.throughput, state.temperature
         e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
@@ -637,11 +639,12 @@ def _pack_step(lumped):
             t_hi,
         )
 
-    return step
+    step.__name__ = step.__qualname__ = "advance_thermal" if lumped else "advance"
+    step.__doc__ = ADVANCE_THERMAL_DOC if lumped else ADVANCE_DOC
+    return cell_kernel(step)
 
 
-advance = _pack_step(False)
-advance.__doc__ = """Apply pack current for one step, then prepare every cell's equivalent for the next.
+ADVANCE_DOC = """Apply pack current for one step, then prepare every cell's equivalent for the next.
 
 Returns a PackStep: the terminal voltage of this step, the pack's
 equivalent, SOC and voltage bounds for the next, the step's energies and
@@ -660,8 +663,7 @@ step makes equal to int v_rc i dt; a group's charge follows from its
 current alone, since its cells' currents add up to it.
 """
 
-advance_thermal = _pack_step(True)
-advance_thermal.__doc__ = """advance() with a temperature per cell (battery.thermal.model=lumped; see model/thermal.py).
+ADVANCE_THERMAL_DOC = """advance() with a temperature per cell (battery.thermal.model=lumped; see model/thermal.py).
 
 Each cell's loss over the step heats its thermal mass, exactly
 integrated with the coolant's pull and the conduction to its group's
@@ -671,13 +673,21 @@ that moves more than the tolerance or the SOC leaves the lines' segment
 (thermal.read_tables).
 """
 
+advance = _pack_step(False)
+advance_thermal = _pack_step(True)
 
-def rc_stored_j(state: PackState, p: PackParams, tp: thermal.ThermalParams) -> float:
-    """Energy held in the RC branches: the sum over cells of (1/2) (tau1 / R1) v_rc^2 at their SOC (and T) (J)."""
+
+def rc_stored_j(state: PackState, p: PackParams, tp: thermal.ThermalParams, w: StepCoefficients) -> float:
+    """Energy held in the RC branches: the sum over cells of (1/2) (tau1 / R1) v_rc^2 at their SOC (J).
+
+    R1 and tau1 as the run's last step left them: a lumped cell's from its lines (w.cell_lines, its tables at
+    the temperature they were read at), the isothermal cell's from the pack's tables.
+    """
     soc = state.soc
     if tp.lumped:
-        _, _, r1, tau = thermal.lookup_arrays(soc, state.temperature, p.soc_bp, tp)
-        r1 = p.r_scale * r1
+        lines = w.cell_lines
+        r1 = p.r_scale * (lines[..., 4] + lines[..., 5] * soc)
+        tau = lines[..., 6] + lines[..., 7] * soc
     else:
         k = np.sum(soc[..., None] > p.soc_bp[1:-1], axis=-1)  # table segment, as _equivalent finds it
         r1 = p.r_scale * (p.lines[4, k] + p.lines[5, k] * soc)

@@ -265,7 +265,8 @@ class ThermalConfig:
     )
     reversible_heat: bool = required("add the entropic heat -i T dU/dT, with dU/dT from the OCV(SOC, T) table")
     table_tolerance_k: float = required(
-        "a cell's tables are read again when its temperature has moved this far since they were; 0: every step",
+        "a cell's tables are read again when its temperature has moved this far since they were (or its SOC "
+        "left their segment); 0: every step",
         ge=0,
         le=1,
     )

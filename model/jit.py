@@ -19,17 +19,18 @@ the data of another. So the cache has a folder per CPU, named by what the key
 holds, ``model/__pycache__/numba/<cpu name>-<features digest>/`` (in
 ``~/.cache/ebaja-powertrain/numba/`` where the checkout is read-only); nodes of
 one CPU kind share theirs, and whatever they race on is compiled for them.
-``NUMBA_CACHE_DIR``, when set, is used as it is.
+``NUMBA_CACHE_DIR``, when set, is the folder used instead (no CPU subfolder).
 
 **The cache, per version of the model's code.** numba checks a cached
 function against its own file only: ``timeloop._loop`` compiles the battery's,
 the motor's and every other module's kernels into itself, and an edit to
 ``battery.py`` alone would leave the cached loop running the old cell step
 (numba's documented limit). So the per-CPU folder has a subfolder per digest
-of every ``model/*.py``; an edit anywhere in the model compiles afresh, and
-only the newest few subfolders are kept.
+of every ``model/*.py`` (under ``NUMBA_CACHE_DIR`` too); an edit anywhere in
+the model compiles afresh, and only the last few used subfolders are kept.
 """
 
+import contextlib
 import hashlib
 import os
 import shutil
@@ -89,12 +90,19 @@ def cache_dir() -> str:
             continue
         if fresh:
             _prune(cpu_tree, src)
+        else:
+            with contextlib.suppress(OSError):  # newest = last used, not last made: a branch switched back to stays
+                os.utime(tree)
         return tree
     return tree
 
 
 # Set before any kernel below is decorated: numba picks a function's cache folder when it is defined.
-if not config.CACHE_DIR:
+# A NUMBA_CACHE_DIR of the user's gets the sources' subfolder too (the same stale loop otherwise).
+user_dir = os.environ.get("NUMBA_CACHE_DIR")
+if user_dir and user_dir == config.CACHE_DIR:
+    config.CACHE_DIR = os.path.join(config.CACHE_DIR, sources_key())
+elif not config.CACHE_DIR:
     config.CACHE_DIR = cache_dir()
 
 kernel = njit(cache=True, error_model="numpy")

@@ -177,17 +177,6 @@ def derating(t_max, tp):
     return max(0.0, (tp.derate_end_k - t_max) / (tp.derate_end_k - tp.derate_start_k))
 
 
-def lookup_arrays(soc: np.ndarray, temp: np.ndarray, soc_bp: np.ndarray, tp: ThermalParams) -> list[np.ndarray]:
-    """(OCV, R0, R1, tau1) over arrays of cells, as lookup() finds them (for closed forms after a run)."""
-    k = np.sum(soc[..., None] > soc_bp[1:-1], axis=-1)
-    t = np.clip(temp, tp.t_bp[0], tp.t_bp[-1])
-    m = np.sum(t[..., None] > tp.t_bp[1:-1], axis=-1)
-    c = tp.surface.reshape(soc_bp.size - 1, tp.t_bp.size - 1, 16)[k, m]
-    return [
-        c[..., 4 * q] + c[..., 4 * q + 1] * soc + c[..., 4 * q + 2] * t + c[..., 4 * q + 3] * soc * t for q in range(4)
-    ]
-
-
 def adiabatic_rise_k(heat_j: float, tp: ThermalParams) -> float:
     """Closed form: the temperature rise of a cell with no path to the coolant, for heat_j put in."""
     return heat_j / tp.heat_capacity_j_per_k

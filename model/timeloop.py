@@ -565,7 +565,7 @@ def run(cfg: Any) -> RawRun:
         groups = groups[:, :rows]
     accs = {name: float(acc[0][name]) for name in ACCUMULATORS}
     # The polarisation splits into what the RC branches dissipated and what they still hold.
-    accs["cell_rc_stored_j"] = battery.rc_stored_j(state, pp, hp)
+    accs["cell_rc_stored_j"] = battery.rc_stored_j(state, pp, hp, w)
     accs["cell_rc_loss_j"] = accs.pop("cell_polarisation_j") - accs["cell_rc_stored_j"]
     return RawRun(
         config=c,

@@ -22,12 +22,14 @@ from pipelines.plan import figure_data_path
 from pipelines.repro import STUDY_NAME, read_baseline_studies
 
 
-def study_outputs(study: str, workdir: str = ".") -> list[str]:
-    """Every file and folder the workflow writes for `study` (relative to the working directory) that exists."""
+def study_outputs(study: str, workdir: str = ".", rule_figures: tuple[str, ...] = ()) -> list[str]:
+    """Every file and folder the workflow writes for `study` (relative to the working directory) that exists;
+    rule_figures: the kinds of the figures rules of their own draw for it (conf/report.yaml)."""
     from pipelines.study_schema import EXTRA_FIGURES
 
     figure = f"report/figures/study_{study}.png"
-    extras = [f"report/figures/study_{study}.{kind}.png" for kind in EXTRA_FIGURES]  # its extra_figures
+    # its extra_figures, and its rule figures
+    extras = [f"report/figures/study_{study}.{kind}.png" for kind in (*EXTRA_FIGURES, *rule_figures)]
     candidates = [
         f"results/{study}",
         figure,
@@ -58,7 +60,11 @@ def clean(
             "check until `python -m pipelines.repro accept --remove "
             f"{study}`; pass --force to delete them all the same"
         )
-    paths = study_outputs(study, workdir)
+    from pipelines.settings import load_report
+
+    report_path = os.path.join(conf_dir or os.path.join(ROOT, "conf"), "report.yaml")
+    rule_figures = tuple(load_report(report_path)["rule_figures"].get(study, {})) if os.path.exists(report_path) else ()
+    paths = study_outputs(study, workdir, rule_figures)
     if not dry_run:
         for rel in paths:
             path = os.path.join(workdir, rel)

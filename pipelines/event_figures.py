@@ -208,7 +208,7 @@ def pack_figure(runs: dict[str, pd.DataFrame], title: str, path: str, render: Re
     """Module SOC spread, cell voltage spread and the hottest cell against time, a line per run.
 
     A panel is drawn where it tells the runs apart: the spreads where some run
-    has one (a balancing study), the hottest cell where the cells have
+    has one (a balancing study), the hottest cell where every run's cells have
     temperatures (battery.thermal.model=lumped); the spreads if neither.
     """
     import matplotlib.pyplot as plt

@@ -295,6 +295,20 @@ def check_cross_files(
                 + ("is missing" if kind in EXTRA_FIGURES else "not a figure a study may ask for")
                 + f"; expected a caption for each of {list(EXTRA_FIGURES)}"
             )
+    for name, kinds in report.rule_figures.items():
+        if name not in studies:
+            close = difflib.get_close_matches(name, list(studies), n=1)
+            raise ConfigError(
+                f"{os.path.join(conf_dir, 'report.yaml')}: rule_figures.{name}: no file conf/study/{name}.yaml"
+                + (f" (did you mean {close[0]}?)" if close else "")
+                + f"; expected one of {sorted(studies)}"
+            )
+        for kind in kinds:
+            if kind in EXTRA_FIGURES or kind in studies[name].extra_figures:
+                raise ConfigError(
+                    f"{os.path.join(conf_dir, 'report.yaml')}: rule_figures.{name}.{kind}: {kind!r} is a figure "
+                    f"rule study_extra_figure draws; expected another name than {list(EXTRA_FIGURES)}"
+                )
 
 
 def conf_digest(conf_dir: str) -> str:

@@ -38,9 +38,9 @@ def _rel(path: str) -> str:
 MAX_INLINE_ROWS = 50
 
 
-def study_info(study, figure_kinds: list[str] | None = None) -> dict[str, Any]:
+def study_info(study, rule_figures: dict[str, str] | None = None) -> dict[str, Any]:
     """What the report says of a study (a pipelines.studies.Study), as plain data for a rule's params;
-    figure_kinds: its figures beside its own (Plan.figure_kinds), else its extra_figures."""
+    rule_figures: the figures rules of their own draw for it, kind -> caption (conf/report.yaml)."""
     design = getattr(study, "design", None)
     return {
         "description": study.description,
@@ -50,7 +50,8 @@ def study_info(study, figure_kinds: list[str] | None = None) -> dict[str, Any]:
         "points": len(study.points),
         "values": {a: list(v) for a, v in study.axes.items()},
         "sensitivity": design is not None and design.method is not None,
-        "extra_figures": list(getattr(study, "extra_figures", ()) if figure_kinds is None else figure_kinds),
+        "extra_figures": [*getattr(study, "extra_figures", ()), *(rule_figures or {})],
+        "figure_captions": dict(rule_figures or {}),  # its own captions of those, over conf/report.yaml's by kind
     }
 
 
@@ -93,7 +94,7 @@ def study_sections(
             "",
         ]
         for kind in s.get("extra_figures", ()):
-            caption = (extra_captions or {}).get(kind, kind)
+            caption = s.get("figure_captions", {}).get(kind) or (extra_captions or {}).get(kind, kind)
             out += [
                 f"![study {name}, {kind}](figures/study_{name}.{kind}.png)",
                 "",
@@ -307,10 +308,7 @@ def run(
     decisions = dict(decisions or {})
     baseline = {n: s for n, s in studies.items() if n in baseline_names}
     others = {n: s for n, s in studies.items() if n not in baseline_names}
-    # the captions of a study's figures beside its own: its kind's, or the one its rule_figures give
-    extra_captions = {**report_conf["extra_figures"]}
-    for kinds in report_conf.get("rule_figures", {}).values():
-        extra_captions.update(kinds)
+    extra_captions = report_conf["extra_figures"]
     text = build(
         tables_by_name,
         by_stem(figures),

@@ -1,5 +1,5 @@
 # The tyres on every surface, and the figures a study asks for beside its own (extra_figures: runs,
-# motor_map, drawn from its points' timeseries): pipelines/event_figures.py. A study's extra figure is
+# motor_map, pack, drawn from its points' timeseries): pipelines/event_figures.py. A study's extra figure is
 # report/figures/study_<study>.<kind>.png, so the reproducibility check counts it as the study's.
 
 import glob  # noqa: E402
@@ -31,7 +31,8 @@ rule tyre_curves:
 
 
 rule study_extra_figure:
-    """A study's runs against time, or its operating points on the motor map, from its points' timeseries."""
+    """A study's runs against time, its operating points on the motor map, or its pack's spreads and hottest
+    cell against time, from its points' timeseries."""
     input:
         timeseries=lambda w: [f for f in PLAN.point_files(w.study) if os.path.basename(f) == "timeseries.parquet"],
         summary="results/{study}/summary.parquet",

@@ -146,7 +146,7 @@ rule report:
     resources:
         **RULE_RESOURCES,
     params:
-        studies={n: study_info(s, PLAN.figure_kinds(n)) for n, s in PLAN.reported.items()},
+        studies={n: study_info(s, PLAN.report["rule_figures"].get(n)) for n, s in PLAN.reported.items()},
         decisions={n: d.as_params() for n, d in PLAN.reported_decisions.items()},
         baseline=[s for s in [*PLAN.reported, *PLAN.reported_decisions] if s in BASELINE_STUDIES],
         # the README lists the baseline's scenarios: a user's study must not move it (user_studies.md names its own)

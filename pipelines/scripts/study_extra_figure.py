@@ -1,4 +1,4 @@
-"""Rule study_extra_figure (pipelines/rules/events.smk): a study's runs or motor map figure.
+"""Rule study_extra_figure (pipelines/rules/events.smk): a study's runs, motor map or pack figure.
 
 I/O only: the job's files and params go to pipelines/event_figures.py; the logic is there.
 """

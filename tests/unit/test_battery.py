@@ -167,8 +167,8 @@ def test_rc_branch_dissipation_and_storage_follow_the_closed_form():
     v = r1 * i * (1 - math.exp(-t / tau))
     stored = 0.5 * tau / r1 * v**2
     dissipated = r1 * i**2 * (t - 2 * tau * (1 - math.exp(-t / tau)) + tau / 2 * (1 - math.exp(-2 * t / tau)))
-    assert battery.rc_stored_j(state, p, ISO) == pytest.approx(stored, rel=1e-9)
-    assert polarisation - battery.rc_stored_j(state, p, ISO) == pytest.approx(dissipated, rel=1e-9)
+    assert battery.rc_stored_j(state, p, ISO, w) == pytest.approx(stored, rel=1e-9)
+    assert polarisation - battery.rc_stored_j(state, p, ISO, w) == pytest.approx(dissipated, rel=1e-9)
     assert ohmic == pytest.approx(0.01 * i**2 * t, rel=1e-12)
 
 

@@ -14,9 +14,7 @@ def test_the_kernels_are_cached_in_a_folder_named_by_the_cpu_numba_compiles_for(
 
     key = jit.cpu_key()
     assert key.startswith(binding.get_host_cpu_name() + "-") and os.sep not in key
-    assert jit.config.CACHE_DIR.endswith(os.path.join("numba", key, jit.sources_key())) or os.environ.get(
-        "NUMBA_CACHE_DIR"
-    )
+    assert jit.config.CACHE_DIR.endswith(os.path.join(key, jit.sources_key())) or os.environ.get("NUMBA_CACHE_DIR")
     path = timeloop._loop._cache._cache_path  # the folder numba chose when the kernel was defined
     assert path.startswith(jit.config.CACHE_DIR + os.sep)
 
@@ -29,11 +27,11 @@ def _cache_dir(**env):
     return run.stdout.strip()
 
 
-def test_another_cpu_gets_another_cache_folder_and_numba_cache_dir_is_kept_as_set(tmp_path):
+def test_another_cpu_gets_another_cache_folder_and_numba_cache_dir_is_used_with_the_sources_subfolder(tmp_path):
     mine = _cache_dir()
     other = _cache_dir(NUMBA_CPU_NAME="generic")  # numba then compiles for a generic x86-64 / aarch64 CPU
     assert other != mine and os.path.basename(os.path.dirname(other)).startswith("generic-")
-    assert _cache_dir(NUMBA_CACHE_DIR=str(tmp_path)) == str(tmp_path)
+    assert _cache_dir(NUMBA_CACHE_DIR=str(tmp_path)) == str(tmp_path / jit.sources_key())
 
 
 def _model_copy(tmp_path, monkeypatch):

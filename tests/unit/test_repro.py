@@ -456,3 +456,15 @@ def test_clean_deletes_a_studys_extra_figures_and_their_logs(tmp_path):
     clean.clean("mine", str(work), str(conf))
     assert sorted(p.name for p in figures.rglob("*.*")) == ["study_mine2.runs.png"]
     assert not (logs / "mine.runs.log").exists()
+
+
+def test_clean_deletes_a_studys_rule_figures_too(tmp_path):
+    from pipelines import clean
+
+    figures = tmp_path / "report" / "figures"
+    (figures / "data").mkdir(parents=True)
+    (figures / "study_mine.errors.png").write_text("png")
+    (figures / "data" / "study_mine.errors.csv").write_text("csv")
+    assert clean.study_outputs("mine", str(tmp_path)) == []  # not a kind of every study's
+    found = clean.study_outputs("mine", str(tmp_path), rule_figures=("errors",))
+    assert sorted(found) == ["report/figures/data/study_mine.errors.csv", "report/figures/study_mine.errors.png"]

@@ -117,12 +117,26 @@ def _stepped_cell(tolerance_k, steps=1200, current=10.0):
 
 
 def test_a_cells_parameters_are_its_tables_at_a_temperature_within_the_tolerance_of_its_own():
+    segments = set()
     for _s, t, w, exact, *_ in _stepped_cell(0.001):
         assert abs(t - w.line_temperature_k[0, 0]) <= 0.001
         assert w.ocv[0, 0] == pytest.approx(exact[0], rel=1e-12)
         assert w.r0[0, 0] == pytest.approx(exact[1], rel=1e-12)
         assert w.r1[0, 0] == pytest.approx(exact[2], rel=1e-12)
+        segments.add(int(w.line_segment[0, 0]))
     assert t - 293.0 > 0.1  # the cell warmed through many tolerances: its tables were read again and again
+    assert segments == {3, 4}  # and its SOC crossed the 0.75 breakpoint: read on the new segment at once
+
+
+def test_the_reversible_heat_is_minus_i_t_du_dt_at_the_state_the_step_started_from():
+    _, p, tp, state, w = pack(*ONE_CELL, "battery.thermal.reversible_heat=true", "battery.soc_initial=0.6")
+    state.temperature[:] = 300.0  # between the tables' 293 and 313 K, where dU/dT is not zero
+    battery.rest(state, p, 0.1, w, tp)
+    s0, t0 = state.soc[0, 0], state.temperature[0, 0]
+    du_dt = thermal.lookup(s0, t0, p.soc_bp, tp.t_bp, tp.surface)[4]
+    step = battery.advance_thermal(state, p, 0.1, w, 10.0, True, tp)
+    assert du_dt != 0.0
+    assert step.reversible_heat_j == pytest.approx(-w.i[0, 0] * t0 * du_dt * 0.1, rel=1e-12)
 
 
 def test_a_zero_tolerance_reads_the_tables_at_every_step():
