@@ -435,7 +435,9 @@ def test_a_decision_file_may_be_added_to_the_baseline(tmp_path):
     (conf / "decision").mkdir()
     (conf / "decision" / "gear.yaml").write_text("{}\n")
     settings = repro.Settings.load(str(conf))
-    assert repro.baseline_change(settings, ["gear"], [])[-1] == "gear"
+    without = repro.baseline_change(settings, [], ["gear"])
+    assert "gear" not in without
+    assert repro.baseline_change(dataclasses.replace(settings, studies=tuple(without)), ["gear"], [])[-1] == "gear"
     with pytest.raises(ValueError, match="no study file .* nor decision file"):
         repro.baseline_change(settings, ["nothing"], [])
 

@@ -1,4 +1,4 @@
-"""The SOC-estimation target (pipelines/rules/soc_estimation.smk): out of the paper's rebuild, built when named."""
+"""The SOC-estimation target (pipelines/rules/soc_estimation.smk): in the paper's rebuild, and built alone when named."""
 
 import os
 import shutil
@@ -16,10 +16,12 @@ def conf(tmp_path):
     return target
 
 
-def test_the_paper_rebuild_plans_none_of_the_soc_estimation_studies(tmp_path):
+def test_the_paper_rebuild_plans_the_soc_estimation_studies_and_their_rule_figure(tmp_path):
     dry = snakemake(tmp_path / "work", "-n")
     assert dry.returncode == 0, dry.stderr
-    assert "soc_estimation" not in dry.stdout
+    jobs = planned_jobs(dry.stdout)
+    assert jobs["soc_estimation_figure"] == jobs["simulate_batch_soc_estimation_trace_all"] == 1
+    assert "results/soc_estimation/summary.parquet" in dry.stdout  # the grid's batches are the generic rule's
 
 
 def test_the_soc_estimation_target_builds_its_studies_figure_and_table_end_to_end(tmp_path, conf):
