@@ -1,4 +1,4 @@
-"""The SOC-estimation target (pipelines/rules/soc_estimation.smk): in the paper's rebuild, and built alone when named."""
+"""The SOC-estimation target (pipelines/rules/soc_estimation.smk): in the paper's rebuild, and built alone if named."""
 
 import os
 import shutil
