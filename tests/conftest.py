@@ -7,6 +7,7 @@ import functools
 import importlib.util
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 
@@ -61,10 +62,13 @@ def reference():
 
 @pytest.fixture
 def conf(tmp_path):
-    """A copy of conf/ without its studies (nor the decisions on them), to drop study files into."""
+    """A copy of conf/ without its studies (nor the decisions, nor the rule figures, on them), to drop study
+    files into."""
     target = tmp_path / "conf"
     shutil.copytree(os.path.join(ROOT, "conf"), target)
     for folder in ("study", "decision"):
         shutil.rmtree(target / folder)
         (target / folder).mkdir()
+    report = target / "report.yaml"
+    report.write_text(re.sub(r"\nrule_figures:\n(?:[ #].*\n)+", "\nrule_figures: {}\n", report.read_text()))
     return target
