@@ -349,9 +349,9 @@ def rest(state, p, dt, w, tp):
                 if tp.lumped:
                     temp = state.temperature[g, j]
                     k = thermal.segment(s, p.soc_bp)
-                    thermal.read_tables(k, temp, tp.t_bp, tp.surface, w.cell_lines, g, j)
-                    w.line_segment[g, j] = k
-                    w.line_temperature_k[g, j] = temp
+                    thermal.read_tables(
+                        k, temp, tp.t_bp, tp.surface, w.cell_lines, w.line_segment, w.line_temperature_k, g, j
+                    )
                     e, inv_r = _equivalent_lines(s, vrc_a[g, j], r_scale[g, j], dt, w.cell_lines, w, g, j)
                     t_g += temp
                     t_lo = min(t_lo, temp)
@@ -580,9 +580,7 @@ def _pack_step(lumped):
                     t_hi = max(t_hi, t1)
                     k_s = thermal.segment(s, soc_bp)
                     if k_s != seg_a[g, j] or abs(t1 - t_ref_a[g, j]) > tolerance:
-                        thermal.read_tables(k_s, t1, t_bp, surface, cl, g, j)
-                        seg_a[g, j] = k_s
-                        t_ref_a[g, j] = t1
+                        thermal.read_tables(k_s, t1, t_bp, surface, cl, seg_a, t_ref_a, g, j)
                     e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
                 else:
                     e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)

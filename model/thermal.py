@@ -155,12 +155,15 @@ def lookup(s, temp, soc_bp, t_bp, surface):
 
 
 @inline_cell_kernel
-def read_tables(k, temp, t_bp, surface, cell_lines, g, j):
-    """Write cell (g, j)'s tables at temperature temp, on SOC segment k, as lines f = A + B s into cell_lines[g, j].
+def read_tables(k, temp, t_bp, surface, cell_lines, segments, temperatures, g, j):
+    """Write cell (g, j)'s tables at temperature temp, on SOC segment k, as lines f = A + B s into cell_lines[g, j],
+    and the segment and temperature they were read at into segments[g, j] and temperatures[g, j].
 
     c0 + c1 s + c2 T + c3 s T at T fixed is (c0 + c2 T) + (c1 + c3 T) s; the
     OCV's slope in T, c2 + c3 s, is kept as a line too (zero beyond the range).
     """
+    segments[g, j] = k
+    temperatures[g, j] = temp
     c, t, inside = _grid_cell(k, temp, t_bp)
     for q in range(4):
         cell_lines[g, j, 2 * q] = surface[c + 4 * q] + surface[c + 4 * q + 2] * t
