@@ -266,23 +266,6 @@ def test_a_rule_figure_named_as_a_study_extra_figure_is_refused_at_parse_time(co
     assert "report.yaml: rule_figures.soc_estimation.pack: 'pack' is a figure rule study_extra_figure draws" in message
 
 
-def test_a_rule_figures_caption_is_its_studys_own(tmp_path):
-    from pipelines.report import study_info, study_sections
-
-    class Study:
-        description, scenario, mode, axes, points, extra_figures = "d", "reference", "product", {}, [1], ("pack",)
-
-    info = study_info(Study(), {"errors": "its own caption"})
-    assert info["extra_figures"] == ["pack", "errors"]
-    table = tmp_path / "tables" / "study_s.md"
-    table.parent.mkdir()
-    table.write_text("| a |\n|---|\n| 1 |\n")
-    figure = str(tmp_path / "figures" / "study_s.png")
-    captions = {"pack": "the pack", "errors": "another study's"}
-    text = "\n".join(study_sections({"s": info}, {"s": str(table)}, {"s": figure}, extra_captions=captions))
-    assert "*d: the pack*" in text and "*d: its own caption*" in text and "another study's" not in text
-
-
 def test_a_typo_in_a_scenario_file_is_refused_at_parse_time_with_a_did_you_mean(conf_copy):
     path = conf_copy / "scenario" / "to_cutoff.yaml"
     path.write_text(path.read_text().replace("  output_dt_s:", "  output_dts:", 1))

@@ -393,12 +393,24 @@ def test_the_readme_lists_the_baselines_scenarios_not_those_a_users_study_adds(t
     assert sorted(plan.scenarios(baseline)) == ["endurance_4h", "reference", "to_cutoff"]
 
 
-def test_a_study_section_shows_the_figures_its_file_asks_for_with_their_captions(tmp_path):
+def _one_point_section(tmp_path, info, extra_captions):
+    """The report's section of a one-point study s of `info` (study_info's fields), as text."""
     from pipelines import report
 
     tables = tmp_path / "report" / "tables"
     tables.mkdir(parents=True)
     (tables / "study_s.md").write_text("| point |\n|---|\n| 1 |\n")
+    return "\n".join(
+        report.study_sections(
+            {"s": info},
+            {"s": str(tables / "study_s.md")},
+            {"s": str(tmp_path / "report" / "figures" / "study_s.png")},
+            extra_captions=extra_captions,
+        )
+    )
+
+
+def test_a_study_section_shows_the_figures_its_file_asks_for_with_their_captions(tmp_path):
     info = {
         "description": "launch",
         "scenario": "acceleration",
@@ -408,16 +420,21 @@ def test_a_study_section_shows_the_figures_its_file_asks_for_with_their_captions
         "values": {"surface": ["ice"]},
         "extra_figures": ["runs"],
     }
-    text = "\n".join(
-        report.study_sections(
-            {"s": info},
-            {"s": str(tables / "study_s.md")},
-            {"s": str(tmp_path / "report" / "figures" / "study_s.png")},
-            extra_captions={"runs": "Speed and distance."},
-        )
-    )
+    text = _one_point_section(tmp_path, info, {"runs": "Speed and distance."})
     assert "![study s, runs](figures/study_s.runs.png)" in text
     assert "*launch: Speed and distance.*" in text
+
+
+def test_a_rule_figures_caption_is_its_studys_own(tmp_path):
+    from pipelines.report import study_info
+
+    class Study:
+        description, scenario, mode, axes, points, extra_figures = "d", "reference", "product", {}, [1], ("pack",)
+
+    info = study_info(Study(), {"errors": "its own caption"})
+    assert info["extra_figures"] == ["pack", "errors"]
+    text = _one_point_section(tmp_path, info, {"pack": "the pack", "errors": "another study's"})
+    assert "*d: the pack*" in text and "*d: its own caption*" in text and "another study's" not in text
 
 
 def test_a_paper_tables_notes_go_under_its_markdown_not_into_its_csv(tmp_path):
