@@ -13,6 +13,11 @@ discharge to the measured cut-off, averaged over the file's rested discharges; t
 them; capacity_error_ah, the model's charge to the cut-off less the measured charge; the same RMSE of
 the mean cell temperature against the mean of the cell's thermocouples; for modules, the pack voltage's
 RMSE (through the test's pack channel: pipelines/measurement/groups.py) and each series group's.
+
+A diagnostic beside them, ``capacity_matched``: the capacity scale at which the model delivers the measured
+charge to the cut-off, and the same errors there. It fits nothing the other figures use; it splits the
+error into what a capacity (a cell older or younger than the fitted one, a test started from another SOC
+than its rested voltage reads) accounts for and what the dynamics leave.
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import brentq
 
 from model import calibration, measured, replay
 from model.io import write_parquet, write_text
@@ -32,6 +38,7 @@ from model.schema import ConfigError, load_yaml, required, schema_field
 from pipelines.core.paths import ROOT
 
 GRID_S = 1.0  # the error measure's grid
+MATCH_SCALE_TOLERANCE = 1e-4  # capacity_matched: the scale to 0.01 %, 3 mAh of the Leaf cell's 30.5 Ah
 
 
 @dataclass
@@ -316,6 +323,42 @@ def load_groups(v: ValidationSettings, conf_dir: str) -> dict | None:
     return read_yaml(path)
 
 
+def with_capacity_scale(b, scale: float):
+    """b with every cell's capacity times scale (the spread, the tables and the rest as they are)."""
+    return dataclasses.replace(b, cell=dataclasses.replace(b.cell, capacity_ah=b.cell.capacity_ah * scale))
+
+
+def capacity_matched(b, test, found, v: ValidationSettings, groups: dict | None, tc, is_module: bool) -> dict:
+    """The capacity scale whose replays deliver, on average, the measured charge to the cut-off, and the
+    errors there (see the module doc). A model that does not reach the cut-off within overrun_s counts as
+    delivering more than measured, so the root stays bracketed."""
+
+    def replays(scale):
+        return [replay_discharge(with_capacity_scale(b, scale), test, s, e, v, groups, tc) for s, e in found]
+
+    def excess_ah(scale):
+        q = [r["q_model_ah"] - r["q_measured_ah"] for r in replays(scale)]
+        return math.inf if any(math.isnan(x) for x in q) else float(np.mean(q))
+
+    lo, hi = 0.97, 1.03
+    for _ in range(8):  # widen until the measured charge is bracketed: +-3 %, then +-6 %, ... up to +-50 %
+        if excess_ah(lo) < 0.0 < excess_ah(hi):
+            break
+        lo, hi = max(lo - 0.03 * 2, 0.5), min(hi + 0.03 * 2, 1.5)
+    else:
+        raise ConfigError(
+            f"{v.data.path}: no capacity scale from {lo:g} to {hi:g} delivers the measured charge to the "
+            f"cut-off {v.cutoff_v:g} V; expected a cell whose capacity is within 50 % of {v.cell}'s"
+        )
+    scale = brentq(excess_ah, lo, hi, xtol=MATCH_SCALE_TOLERANCE)
+    s = summarise(replays(scale), is_module, False)
+    out = {"scale": scale}
+    for key in ("voltage_rmse_mv", "voltage_max_error_mv", "capacity_error_ah", "group_voltage_rmse_mv"):
+        if key in s:
+            out[key] = s[key]
+    return out
+
+
 def validate(v: ValidationSettings, conf_dir: str) -> tuple[dict, pd.DataFrame]:
     groups = load_groups(v, conf_dir)
     b = battery_config(v, groups, conf_dir)
@@ -327,6 +370,7 @@ def validate(v: ValidationSettings, conf_dir: str) -> tuple[dict, pd.DataFrame]:
     runs = [replay_discharge(b, test, s, e, v, groups, tc) for s, e in found]
     is_module = test.group_voltage_v is not None
     summary = summarise(runs, is_module, tc is not None or test.temperature_k is not None)
+    summary["capacity_matched"] = capacity_matched(b, test, found, v, groups, tc, is_module)
     summary["name"] = v.name
     summary["data"] = v.data.path
     summary["cell"] = v.cell

@@ -158,7 +158,33 @@ def table(summaries: dict[str, dict], reference: dict) -> tuple[pd.DataFrame, st
             f"{_fmt(r['pack_voltage_rmse_mv'])} | " + (", ".join(f"{x:.0f}" for x in g) if g else "-") + " | "
             f"{r['first_group_to_cutoff'] or '-'} |"
         )
+    md += capacity_matched_table(summaries)
     return df, "\n".join(md) + "\n"
+
+
+def capacity_matched_table(summaries: dict) -> list[str]:
+    """What a capacity accounts for: each test's errors with its cells' capacity scaled until the model
+    delivers the measured charge (a diagnostic fitted to that test, pipelines/measurement/validation.py)."""
+    rows = [(n, s["capacity_matched"]) for n, s in summaries.items() if "capacity_matched" in s]
+    if not rows:
+        return []
+    md = [
+        "",
+        "How much of each error a capacity accounts for: the same replay with every cell's capacity scaled until"
+        " the model delivers the test's measured charge to the cut-off (a diagnostic fitted to that test, so"
+        " not a validation; `capacity_matched` in its summary).",
+        "",
+        "| validation | capacity scale | voltage RMSE (mV) | max (mV) | groups RMSE (mV) |",
+        "|---|---|---|---|---|",
+    ]
+    for name, m in rows:
+        g = m.get("group_voltage_rmse_mv")
+        md.append(
+            f"| `{name}` | {m['scale']:.4f} | {m['voltage_rmse_mv']:.1f} | {m['voltage_max_error_mv']:.0f} | "
+            + (", ".join(f"{x:.0f}" for x in g) if g else "-")
+            + " |"
+        )
+    return md
 
 
 def run(

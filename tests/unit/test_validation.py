@@ -100,3 +100,71 @@ def test_a_group_list_of_the_wrong_length_is_refused_naming_the_key():
         ConfigError, match=r"battery.spread.group_soc_offset=\[0.1\]: 1 values; expected one per series group"
     ):
         to_config(cfg("battery.spread.group_soc_offset=[0.1]"))
+
+
+def sloped_cell_test(b, capacity_scale, cutoff_v):
+    """A 'measured' test made by the model: a rest, then 20 A to the cut-off, from a cell capacity_scale
+    times b's (a cell older or younger than the fitted one)."""
+    from model.measured import MeasuredTest
+
+    t = np.arange(0.0, 4000.0, 1.0)
+    current = np.where(t < 20.0, 0.0, 20.0)
+    r = replay(validation.with_capacity_scale(b, capacity_scale), t, current)
+    end = int(np.flatnonzero(r.pack_voltage_v <= cutoff_v)[0])
+    n = end + 1
+    return MeasuredTest(
+        path="made-by-the-model.csv",
+        time_s=t[:n],
+        current_a=current[:n],
+        voltage_v=r.pack_voltage_v[:n],
+        step=np.where(t[:n] < 20.0, 1, 2),
+        mode=np.where(t[:n] < 20.0, 0, 1),
+        group_voltage_v=None,
+        temperature_k=None,
+        ambient_k=None,
+        lines=np.arange(n) + 2,
+    )
+
+
+def test_the_capacity_matched_diagnostic_finds_the_capacity_a_test_was_made_with(flat_cell):
+    cell = dataclasses.replace(flat_cell.cell, ocv_v=[3.0, 4.2])
+    b = dataclasses.replace(flat_cell, cell=cell, soc_initial=1.0)
+    v = validation.ValidationSettings(
+        name="made",
+        description="made by the model",
+        data=validation.MeasuredFile(path="made-by-the-model.csv", format="none"),
+        cell="flat",
+        thermal="isothermal",
+        arrangement=validation.Arrangement(modules_in_series=1, cells_in_series=1, cells_in_parallel=1),
+        cutoff_v=3.3,
+        rest_min_s=10.0,
+        overrun_s=600.0,
+    )
+    test = sloped_cell_test(b, 1.03, v.cutoff_v)
+    found = validation.rested_discharges(test, v.rest_min_s)
+    unmatched = validation.summarise([validation.replay_discharge(b, test, *found[0], v, None)], False, False)
+    m = validation.capacity_matched(b, test, found, v, None, None, False)
+    assert unmatched["capacity_error_ah"] < -0.2  # 3 % of 10 Ah short
+    assert m["scale"] == pytest.approx(1.03, abs=2e-3)  # the 1 s grid quantises the charge to 20 A s
+    assert m["voltage_rmse_mv"] < 0.1 * unmatched["voltage_rmse_mv"]
+
+
+def test_the_report_gives_each_tests_capacity_matched_errors_as_a_diagnostic():
+    from pipelines.reporting.validation_report import capacity_matched_table
+
+    md = capacity_matched_table(
+        {
+            "cell": {"capacity_matched": {"scale": 1.0016, "voltage_rmse_mv": 9.3, "voltage_max_error_mv": 21.6}},
+            "module": {
+                "capacity_matched": {
+                    "scale": 1.0189,
+                    "voltage_rmse_mv": 40.3,
+                    "voltage_max_error_mv": 111.9,
+                    "group_voltage_rmse_mv": [12.3, 8.4],
+                }
+            },
+        }
+    )
+    assert "| `cell` | 1.0016 | 9.3 | 22 | - |" in md
+    assert "| `module` | 1.0189 | 40.3 | 112 | 12, 8 |" in md
+    assert any("not a validation" in line for line in md)
