@@ -29,6 +29,13 @@ the motor's and every other module's kernels into itself, and an edit to
 of every ``model/*.py`` (under ``NUMBA_CACHE_DIR`` too); an edit anywhere in
 the model compiles afresh, and only the last few used subfolders are kept.
 
+**One compile per machine.** Every batch job of a cold run starts at once, and each would compile
+the loop for itself (some 40 s of CPU each, on cores they share). So the first call of a kernel in a
+process (``first_call``) holds a lock file in the cache folder: the first job compiles and saves, the
+others wait and then load what it saved. The lock is the kernel's own process's (``flock``): a job
+killed while holding it releases it, and where the folder cannot be locked (a filesystem without
+``flock``) every job compiles as before.
+
 **A damaged cache entry** (a file cut short by a full disk or a killed copy) is
 read as missing, with a warning naming it: the kernel is compiled again and
 numba rewrites the entry, where numba alone fails every run on it.
@@ -40,6 +47,11 @@ import logging
 import os
 import pickle
 import shutil
+
+try:
+    import fcntl
+except ImportError:  # not POSIX: no lock, every process compiles for itself
+    fcntl = None
 
 from numba import config, njit, types
 from numba.core.caching import FunctionCache, IndexDataCacheFile
@@ -189,3 +201,35 @@ def as_float(typingctx, bits):
         return builder.bitcast(args[0], context.get_value_type(types.float64))
 
     return types.float64(bits), codegen
+
+
+COMPILE_LOCK = ".compile.lock"
+
+
+@contextlib.contextmanager
+def compile_lock():
+    """Hold the cache folder's lock file (the module doc's "one compile per machine"); a no-op where the
+    folder or the system cannot lock."""
+    handle = None
+    try:
+        if fcntl is not None:
+            handle = open(os.path.join(config.CACHE_DIR, COMPILE_LOCK), "a")  # noqa: SIM115
+            fcntl.flock(handle, fcntl.LOCK_EX)
+    except OSError:
+        if handle is not None:
+            handle.close()
+        handle = None
+    try:
+        yield
+    finally:
+        if handle is not None:
+            handle.close()  # closing releases the flock
+
+
+def first_call(dispatcher, *args):
+    """dispatcher(*args), under compile_lock when this process has not yet compiled or loaded it: a
+    process then compiles only what no other has saved to the cache while it waited."""
+    if getattr(dispatcher, "signatures", True):  # compiled or loaded here already (or NUMBA_DISABLE_JIT)
+        return dispatcher(*args)
+    with compile_lock():
+        return dispatcher(*args)

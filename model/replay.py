@@ -14,6 +14,7 @@ import numpy as np
 
 from . import battery, thermal
 from .config import BatteryConfig
+from .jit import first_call
 
 
 @dataclass(frozen=True)
@@ -46,13 +47,13 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
     group_v = np.empty((n, g))
     temp = np.empty(n)
     soc = np.empty(n)
-    first = battery.rest(state, p, dt, w, thermal_p)
+    first = first_call(battery.rest, state, p, dt, w, thermal_p)
     pack_v[0] = first.terminal_v
     group_v[0] = w.v_group
     temp[0] = state.temperature.mean()
     soc[0] = first.soc_pack
     for k in range(1, n):
-        out = step(state, p, dt, w, float(current_a[k]), False, thermal_p)
+        out = first_call(step, state, p, dt, w, float(current_a[k]), False, thermal_p)
         pack_v[k] = out.terminal_v
         group_v[k] = w.v_group
         temp[k] = state.temperature.mean()

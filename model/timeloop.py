@@ -39,7 +39,7 @@ from . import balancing, battery, cycle, driver, lap_profile, motor, thermal, ty
 from .battery import LIMIT_NONE, LIMIT_POWER, LIMIT_REGEN, LIMIT_TEMPERATURE
 from .config import Config
 from .configure import to_config
-from .jit import inline_kernel, kernel
+from .jit import first_call, inline_kernel, kernel
 from .units import C_PER_AH
 
 log = logging.getLogger("model")
@@ -842,7 +842,8 @@ def run(cfg: Any) -> RawRun:
     acc = np.zeros(1, ACCUMULATOR)
 
     t0, c0 = time.perf_counter(), time.thread_time()
-    steps, rows, reason, wheel_speed = _loop(
+    steps, rows, reason, wheel_speed = first_call(
+        _loop,
         v_ref,
         grade_dist,
         grade_rad,

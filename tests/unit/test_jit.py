@@ -95,3 +95,48 @@ def test_a_truncated_cache_file_is_compiled_again_with_a_warning_and_rewritten(t
     assert "compiling the kernel again, which rewrites it" in warned, warned
     assert entry.stat().st_size == size  # rewritten whole
     assert _run_kernel(tmp_path, cache) == ""  # read from the cache again
+
+
+def _held_lock():
+    import fcntl
+
+    from numba import config
+
+    handle = open(os.path.join(config.CACHE_DIR, jit.COMPILE_LOCK), "a")  # noqa: SIM115
+    fcntl.flock(handle, fcntl.LOCK_EX)
+    return handle
+
+
+def test_a_kernels_first_call_waits_for_another_process_compiling_into_the_cache():
+    import threading
+
+    import numba
+
+    fresh = numba.njit(lambda x: x + 1.0)  # never compiled: its first call takes the lock
+    held = _held_lock()  # another open file description: it excludes this process's first_call as another's
+    done = []
+    worker = threading.Thread(target=lambda: done.append(jit.first_call(fresh, 1.0)))
+    worker.start()
+    worker.join(0.5)
+    waited = not done
+    held.close()
+    worker.join(60)
+    assert waited and done == [2.0]
+
+
+def test_a_kernel_already_compiled_here_is_called_without_the_lock():
+    import numba
+
+    compiled = numba.njit(lambda x: x * 2.0)
+    compiled(1.0)
+    import threading
+
+    held = _held_lock()
+    done = []
+    worker = threading.Thread(target=lambda: done.append(jit.first_call(compiled, 3.0)))
+    worker.start()
+    worker.join(10)
+    before_release = list(done)
+    held.close()
+    worker.join(60)
+    assert before_release == [6.0]
