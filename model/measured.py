@@ -12,7 +12,7 @@ formats say):
 - Bitrode cell CSVs (``bitrode_cell``): 15 fields, the time in column 1, the
   step number in 6, current in 8, voltage in 9, the mode (CHRG, DCHG, REST) in
   13. The 25 and 40 degC HPPC files and the cycling file start with a header
-  row (``Exclude,Time(s),...``); the 10 degC HPPC file and the 1C file do not,
+  row (``Exclude,Time(s),...``), as do the 2C and 3C files; the 10 degC HPPC file and the 1C file do not,
   so the header is optional and the columns are found by position. Discharge
   current is negative. The Ah column restarts at zero with every step (it is
   not read: charge is integrated from the current). Sampling varies within a
@@ -25,7 +25,8 @@ formats say):
   13730 s apart in the cycler file, so one sample is 3.00 s; with t = 0 at
   the cycler file's t = 0 each peak falls 40 s after its discharge ends (the
   lag of the cell's heat to its surface), and the file's 22043 samples (66129
-  s) span the cycler file's 66041 s.
+  s) span the cycler file's 66041 s. The 2C file's five peaks fall 3951 rows
+  apart, its discharges end 11850 s apart: 3.00 s again.
 - Bitrode module CSVs (``bitrode_module``): 17 lines of test metadata, then a
   header row naming the columns (``Total Time``, ``Current``, ``Voltage``,
   ``Cell Voltage A1`` to ``A6``, ``Temperature A1`` to ``A3``, ``Mode``).
@@ -33,7 +34,8 @@ formats say):
   of the six group channels at rest and a further 3 mOhm x I under load:
   that channel carries an offset and the string's interconnects, so a pack
   voltage compares with the model only through them (pipelines/measurement/groups.py
-  fits both from the 0.3C test).
+  fits both from the 0.3C test). The 2C and 2.75C exports close with a line
+  ``Total Number of Data Lines in the Database: ...`` (``footer_prefix``).
 
 Errors name the file, the line (1-based, as an editor shows it) and the
 column: a missing column, text where a number belongs, time going back, and a
@@ -109,6 +111,9 @@ class MeasuredFormat:
     sign_tolerance_a: float = schema_field(
         0.5, "a current this far past zero against its mode's sign is an error", ge=0
     )
+    footer_prefix: str | None = schema_field(
+        None, "a last line that starts with this is the export's closing note, not data (dropped)"
+    )
 
 
 @dataclass(frozen=True)
@@ -176,6 +181,8 @@ def read(path: str, fmt: MeasuredFormat) -> MeasuredTest:
         first += 1
     data = rows[first:]
     while data and not any(f.strip() for f in data[-1]):
+        data.pop()
+    if fmt.footer_prefix and data and data[-1] and data[-1][0].startswith(fmt.footer_prefix):
         data.pop()
     lines = np.arange(first + 1, first + 1 + len(data))
 

@@ -94,3 +94,14 @@ def test_a_short_row_names_the_column_it_lacks(tmp_path):
     path = write(tmp_path, cell_row(1.0, 1, 0.0, 3.9, "REST") + "No,2.0,1,1,1,1,1,2.0,0.0\n")
     with pytest.raises(measured.MeasuredDataError, match=r"line 2: column 10 'Voltage\(V\)' \(voltage\) missing"):
         measured.read(path, fmt("bitrode_cell"))
+
+
+def test_a_module_exports_closing_line_is_not_read_as_data():
+    test = measured.read(os.path.join(DATA, "module123-irdischarge-65ah-2_0c.csv.gz"), fmt("bitrode_module"))
+    assert test.lines[-1] == 2227 and test.group_voltage_v[-1, 0] == pytest.approx(3.0)
+
+
+def test_a_closing_line_in_a_format_without_it_is_text_in_a_number(tmp_path):
+    path = write(tmp_path, cell_row(1.0, 1, 0.0, 3.9, "REST") + "Total Number of Data Lines in the Database: 1\n")
+    with pytest.raises(measured.MeasuredDataError, match=r"line 2: column 2 'Time\(s\)' \(time\)"):
+        measured.read(path, fmt("bitrode_cell"))

@@ -25,3 +25,6 @@ temperatures:
   - {name: Temperature A3, unit: degC}
 modes: {CHRG: charge, DCHG: discharge, REST: rest}
 sign_tolerance_a: 0.5
+# The 2C and 2.75C exports end with a line "Total Number of Data Lines in the Database: 0000002209"
+# (the 0.3C and 1C ones with their last data row).
+footer_prefix: "Total Number of Data Lines"
