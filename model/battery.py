@@ -1,4 +1,4 @@
-"""Hierarchical battery pack of first-order Thevenin cells, Eq. (8) to (12).
+"""Hierarchical battery pack of first-order Thevenin cells, Eq. (8) to (12), optionally with a second RC branch.
 
 Topology: ``modules_in_series`` modules in series, each ``cells_in_series``
 parallel groups in series, each group ``cells_in_parallel`` cells. Internally
@@ -11,6 +11,14 @@ linear in the current. Each cell is then a Thevenin source (E_j, r_j) for the
 step; the cells of a group share its terminal voltage (Norton sum), the groups
 add in series with the wiring resistance (Eq. 12), and the current that
 delivers a given terminal power is the root of a quadratic: no iteration.
+
+A cell parameter set with R2 and tau2 tables has a second RC branch in
+series with the first (a fast and a slow polarisation, as fitted from pulse
+tests): each branch is integrated exactly as Eq. (9), so the step equivalent
+is E = OCV - g1 v1 - g2 v2, r = R0 + R1 (1 - g1) + R2 (1 - g2), g the step
+average of each branch's free decay. Whether there is one is a constant of
+the compiled step (as the thermal model is), so a first-order cell runs the
+paper's code and nothing of the second branch.
 """
 
 from __future__ import annotations
@@ -61,11 +69,14 @@ class PackParams(NamedTuple):
     bleed_conductance_s: float  # passive: 1 / the bleed resistor
     transfer_current_a: float  # active
     transfer_efficiency: float  # active
+    two_rc: bool  # the cell has a second RC branch (battery.cell.r2_ohm, tau2_s)
+    lines_rc2: np.ndarray  # (4, K-1) per table segment: intercept and slope in SOC of r2, tau2 (zeros without)
 
 
 class PackState(NamedTuple):
     soc: np.ndarray  # (G, P)
     v_rc: np.ndarray  # (G, P) V, Eq. (9)
+    v_rc2: np.ndarray  # (G, P) V, the second RC branch's (zero without one)
     throughput: np.ndarray  # (G, P) C, |i| integrated
     soc_flat: np.ndarray  # (G*P,) the same memory as soc, for passes over every cell (soc_extremes)
     temperature: np.ndarray  # (G, P) K (battery.thermal.model=lumped; else the initial temperature, unused)
@@ -80,9 +91,12 @@ class StepCoefficients(NamedTuple):
     r0: np.ndarray  # (G, P) Ohm
     r1: np.ndarray  # (G, P) Ohm
     a: np.ndarray  # (G, P) exp(-dt/tau)
+    r2: np.ndarray  # (G, P) Ohm, of the second RC branch (two_rc)
+    a2: np.ndarray  # (G, P) exp(-dt/tau2) (two_rc)
     ocv: np.ndarray  # (G, P) V
     i: np.ndarray  # (G, P) A, cell current of the step (written by advance)
     cell_lines: np.ndarray  # (G, P, 10) battery.thermal: each cell's tables at its temperature (thermal.read_tables)
+    cell_lines_rc2: np.ndarray  # (G, P, 4) battery.thermal with two_rc: the second branch's (thermal.read_tables_rc2)
     line_segment: np.ndarray  # (G, P) int, the SOC segment they were read on
     line_temperature_k: np.ndarray  # (G, P) K, and the temperature
     e_group: np.ndarray  # (G,) V
@@ -167,15 +181,17 @@ def params(c: BatteryConfig, dt_max: float) -> PackParams:
         bleed_conductance_s=1.0 / c.balancing.bleed_resistance_ohm,
         transfer_current_a=c.balancing.transfer_current_a,
         transfer_efficiency=c.balancing.transfer_efficiency,
+        two_rc=bool(cell.r2_ohm),
+        lines_rc2=_segment_lines(cell, (cell.r2_ohm, cell.tau2_s)) if cell.r2_ohm else np.zeros((4, len(cell.soc) - 1)),
     )
 
 
-def _segment_lines(cell) -> np.ndarray:
+def _segment_lines(cell, tables=None) -> np.ndarray:
     """Each table as intercept + slope * SOC per segment: the same linear
     interpolation, at two flops per value in the cell loop."""
     soc = np.asarray(cell.soc, float)
     rows = []
-    for table in (cell.ocv_v, cell.r0_ohm, cell.r1_ohm, cell.tau1_s):
+    for table in tables or (cell.ocv_v, cell.r0_ohm, cell.r1_ohm, cell.tau1_s):
         t = np.asarray(table, float)
         slope = np.diff(t) / np.diff(soc)
         rows += [t[:-1] - slope * soc[:-1], slope]
@@ -193,6 +209,7 @@ def initial_state(c: BatteryConfig, p: PackParams) -> PackState:
     return PackState(
         soc=soc,
         v_rc=np.zeros(p.capacity_c.shape),
+        v_rc2=np.zeros(p.capacity_c.shape),
         throughput=np.zeros(p.capacity_c.shape),
         soc_flat=soc.reshape(-1),
         temperature=np.full(p.capacity_c.shape, c.thermal.initial_temperature_k),
@@ -202,13 +219,14 @@ def initial_state(c: BatteryConfig, p: PackParams) -> PackState:
 
 def work_arrays(p: PackParams) -> StepCoefficients:
     shape = p.capacity_c.shape
-    per_cell = ("e", "inv_r", "r0", "r1", "a", "ocv", "i", "line_segment", "line_temperature_k")
+    per_cell = ("e", "inv_r", "r0", "r1", "a", "r2", "a2", "ocv", "i", "line_segment", "line_temperature_k")
     per_module = ("v_module", "charge_module", "t_module")
     size = {
         name: shape if name in per_cell else p.n_modules if name in per_module else shape[0]
         for name in StepCoefficients._fields
     }
     size["cell_lines"] = (*shape, thermal.LINE_VALUES)
+    size["cell_lines_rc2"] = (*shape, thermal.LINE_VALUES_RC2)
     arrays = {name: np.zeros(n) for name, n in size.items()}
     arrays["line_segment"] = np.zeros(shape, np.int64)
     return StepCoefficients(**arrays)
@@ -309,6 +327,49 @@ def _equivalent_lines(s, v_rc, scale, dt, cell_lines, w, g, j):
     return _store_equivalent(ocv, r0, r1, tau, v_rc, dt, w, g, j)
 
 
+@inline_cell_kernel
+def _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, v_rc, v_rc2, dt, w, g, j):
+    """_store_equivalent of a cell with a second RC branch: each branch's step average, as Eq. (9)."""
+    a, gamma = _expm1_ratio(dt / tau)
+    a2, gamma2 = _expm1_ratio(dt / tau2)
+    e = ocv - gamma * v_rc - gamma2 * v_rc2
+    inv_r = 1.0 / (r0 + r1 * (1.0 - gamma) + r2 * (1.0 - gamma2))
+    w.e[g, j] = e
+    w.inv_r[g, j] = inv_r
+    w.r0[g, j] = r0
+    w.r1[g, j] = r1
+    w.a[g, j] = a
+    w.r2[g, j] = r2
+    w.a2[g, j] = a2
+    w.ocv[g, j] = ocv
+    return e, inv_r
+
+
+@inline_cell_kernel
+def _equivalent_2rc(s, v_rc, v_rc2, scale, soc_bp, lines, lines_rc2, dt, w, g, j):
+    """_equivalent of a cell with a second RC branch (lines_rc2: R2 and tau2), the paper's isothermal cell."""
+    k = thermal.segment(s, soc_bp)
+    ocv = lines[0, k] + lines[1, k] * s
+    r0 = scale * (lines[2, k] + lines[3, k] * s)
+    r1 = scale * (lines[4, k] + lines[5, k] * s)
+    tau = lines[6, k] + lines[7, k] * s
+    r2 = scale * (lines_rc2[0, k] + lines_rc2[1, k] * s)
+    tau2 = lines_rc2[2, k] + lines_rc2[3, k] * s
+    return _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, v_rc, v_rc2, dt, w, g, j)
+
+
+@inline_cell_kernel
+def _equivalent_lines_2rc(s, v_rc, v_rc2, scale, dt, cell_lines, cell_lines_rc2, w, g, j):
+    """_equivalent_lines of a cell with a second RC branch (battery.thermal.model=lumped)."""
+    ocv = cell_lines[g, j, 0] + cell_lines[g, j, 1] * s
+    r0 = scale * (cell_lines[g, j, 2] + cell_lines[g, j, 3] * s)
+    r1 = scale * (cell_lines[g, j, 4] + cell_lines[g, j, 5] * s)
+    tau = cell_lines[g, j, 6] + cell_lines[g, j, 7] * s
+    r2 = scale * (cell_lines_rc2[g, j, 0] + cell_lines_rc2[g, j, 1] * s)
+    tau2 = cell_lines_rc2[g, j, 2] + cell_lines_rc2[g, j, 3] * s
+    return _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, v_rc, v_rc2, dt, w, g, j)
+
+
 @inline_kernel
 def _voltage_bounds(eg, rg, v_min, v_max, i_max, i_min):
     """(i_max, i_min) tightened by one group of equivalent (eg, rg): no group past v_min or v_max.
@@ -330,7 +391,7 @@ def rest(state, p, dt, w, thermal_p):
     open-circuit one, and the losses are zero. Later steps get theirs from
     advance() (or advance_thermal(), thermal_p a thermal.ThermalParams).
     """
-    soc_a, vrc_a, r_scale, capacity = state.soc, state.v_rc, p.r_scale, p.capacity_c
+    soc_a, vrc_a, vrc2_a, r_scale, capacity = state.soc, state.v_rc, state.v_rc2, p.r_scale, p.capacity_c
     n_g, n_p = soc_a.shape
     gpm = p.groups_per_module
     e_pack = 0.0
@@ -367,10 +428,20 @@ def rest(state, p, dt, w, thermal_p):
                         g,
                         j,
                     )
-                    e, inv_r = _equivalent_lines(s, vrc_a[g, j], r_scale[g, j], dt, w.cell_lines, w, g, j)
+                    if p.two_rc:
+                        thermal.read_tables_rc2(k, temp, thermal_p.t_bp, thermal_p.surface_rc2, w.cell_lines_rc2, g, j)
+                        e, inv_r = _equivalent_lines_2rc(
+                            s, vrc_a[g, j], vrc2_a[g, j], r_scale[g, j], dt, w.cell_lines, w.cell_lines_rc2, w, g, j
+                        )
+                    else:
+                        e, inv_r = _equivalent_lines(s, vrc_a[g, j], r_scale[g, j], dt, w.cell_lines, w, g, j)
                     t_g += temp
                     t_lo = min(t_lo, temp)
                     t_hi = max(t_hi, temp)
+                elif p.two_rc:
+                    e, inv_r = _equivalent_2rc(
+                        s, vrc_a[g, j], vrc2_a[g, j], r_scale[g, j], p.soc_bp, p.lines, p.lines_rc2, dt, w, g, j
+                    )
                 else:
                     e, inv_r = _equivalent(s, vrc_a[g, j], r_scale[g, j], p.soc_bp, p.lines, dt, w, g, j)
                 conductance += inv_r
@@ -512,12 +583,13 @@ def soc_limits(state, p, dt, w, i_min, i_max, why):
     return min(i_min, 0.0), max(i_max, 0.0), why
 
 
-def _pack_step(lumped):
-    """The pack's step, advance() (isothermal, the paper's) or advance_thermal() (lumped: lumped=True).
+def _pack_step(lumped, two_rc):
+    """The pack's step, advance() (isothermal, the paper's) or advance_thermal() (lumped: lumped=True), and
+    each for a cell with a second RC branch (two_rc=True): advance_2rc(), advance_thermal_2rc().
 
-    One source compiled twice: lumped is a constant of each compiled
-    function, so the isothermal one has none of the thermal lines, not even a
-    branch, and runs as fast as it did alone. Each is named for what it is
+    One source compiled four times: lumped and two_rc are constants of each
+    compiled function, so the isothermal first-order one has none of the
+    thermal or second-branch lines, not even a branch, and runs as fast as it did alone. Each is named for what it is
     before it is compiled: numba files a cached function by its name and
     line, and two entries of one index written by two processes at once can
     pair one's key with the other's code.
@@ -525,6 +597,8 @@ def _pack_step(lumped):
 
     def step(state, p, dt, w, current, track_cells, thermal_p):
         soc_a, vrc_a, thr_a, temp_a = state.soc, state.v_rc, state.throughput, state.temperature
+        vrc2_a, r2_a, a2_a, cl2, lines2 = state.v_rc2, w.r2, w.a2, w.cell_lines_rc2, p.lines_rc2
+        surface2 = thermal_p.surface_rc2
         e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
         cl, seg_a, t_ref_a = w.cell_lines, w.line_segment, w.line_temperature_k
         inv_cap, r_scale, soc_bp, lines = p.inv_capacity_per_c, p.r_scale, p.soc_bp, p.lines
@@ -584,6 +658,10 @@ def _pack_step(lumped):
                 ohmic += r0_a[g, j] * i * i
                 chem += ocv_a[g, j] * i
                 vrc_a[g, j] = v1
+                if two_rc:
+                    v_inf2 = r2_a[g, j] * i
+                    v2 = v_inf2 + (vrc2_a[g, j] - v_inf2) * a2_a[g, j]
+                    vrc2_a[g, j] = v2
                 s0 = soc_a[g, j]
                 s = s0 - i * dt * inv_cap[g, j]  # Eq. (11)
                 soc_a[g, j] = s
@@ -606,7 +684,14 @@ def _pack_step(lumped):
                     k_s = thermal.segment(s, soc_bp)
                     if k_s != seg_a[g, j] or abs(t1 - t_ref_a[g, j]) > tolerance:
                         thermal.read_tables(k_s, t1, t_bp, surface, cl, seg_a, t_ref_a, g, j)
-                    e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
+                        if two_rc:
+                            thermal.read_tables_rc2(k_s, t1, t_bp, surface2, cl2, g, j)
+                    if two_rc:
+                        e, inv_r = _equivalent_lines_2rc(s, v1, v2, r_scale[g, j], dt, cl, cl2, w, g, j)
+                    else:
+                        e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
+                elif two_rc:
+                    e, inv_r = _equivalent_2rc(s, v1, v2, r_scale[g, j], soc_bp, lines, lines2, dt, w, g, j)
                 else:
                     e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
                 conductance += inv_r
@@ -662,8 +747,9 @@ def _pack_step(lumped):
             t_hi,
         )
 
-    step.__name__ = step.__qualname__ = "advance_thermal" if lumped else "advance"
-    step.__doc__ = ADVANCE_THERMAL_DOC if lumped else ADVANCE_DOC
+    name = ("advance_thermal" if lumped else "advance") + ("_2rc" if two_rc else "")
+    step.__name__ = step.__qualname__ = name
+    step.__doc__ = (ADVANCE_THERMAL_DOC if lumped else ADVANCE_DOC) + (ADVANCE_2RC_DOC if two_rc else "")
     return cell_kernel(step)
 
 
@@ -696,12 +782,27 @@ that moves more than the tolerance or the SOC leaves the lines' segment
 (thermal.read_tables).
 """
 
-advance = _pack_step(False)
-advance_thermal = _pack_step(True)
+ADVANCE_2RC_DOC = """
+The cells have a second RC branch (PackParams.two_rc), advanced exactly as
+the first; the polarisation is what both took.
+"""
+
+advance = _pack_step(False, False)
+advance_thermal = _pack_step(True, False)
+advance_2rc = _pack_step(False, True)
+advance_thermal_2rc = _pack_step(True, True)
+
+
+def pack_step(p: PackParams, thermal_p: thermal.ThermalParams):
+    """The compiled step of this pack: advance, advance_thermal, or their _2rc (a second RC branch)."""
+    if thermal_p.lumped:
+        return advance_thermal_2rc if p.two_rc else advance_thermal
+    return advance_2rc if p.two_rc else advance
 
 
 def rc_stored_j(state: PackState, p: PackParams, thermal_p: thermal.ThermalParams, w: StepCoefficients) -> float:
-    """Energy held in the RC branches: the sum over cells of (1/2) (tau1 / R1) v_rc^2 at their SOC (J).
+    """Energy held in the RC branches: the sum over cells of (1/2) (tau1 / R1) v_rc^2 at their SOC (J), and
+    (1/2) (tau2 / R2) v_rc2^2 of a second branch.
 
     R1 and tau1 as the run's last step left them: a lumped cell's from its lines (w.cell_lines, its tables at
     the temperature they were read at), the isothermal cell's from the pack's tables.
@@ -715,4 +816,14 @@ def rc_stored_j(state: PackState, p: PackParams, thermal_p: thermal.ThermalParam
         k = np.sum(soc[..., None] > p.soc_bp[1:-1], axis=-1)  # table segment, as _equivalent finds it
         r1 = p.r_scale * (p.lines[4, k] + p.lines[5, k] * soc)
         tau = p.lines[6, k] + p.lines[7, k] * soc
-    return float(np.sum(0.5 * tau / r1 * state.v_rc**2))
+    stored = float(np.sum(0.5 * tau / r1 * state.v_rc**2))
+    if p.two_rc:
+        if thermal_p.lumped:
+            lines2 = w.cell_lines_rc2
+            r2 = p.r_scale * (lines2[..., 0] + lines2[..., 1] * soc)
+            tau2 = lines2[..., 2] + lines2[..., 3] * soc
+        else:
+            r2 = p.r_scale * (p.lines_rc2[0, k] + p.lines_rc2[1, k] * soc)
+            tau2 = p.lines_rc2[2, k] + p.lines_rc2[3, k] * soc
+        stored += float(np.sum(0.5 * tau2 / r2 * state.v_rc2**2))
+    return stored

@@ -346,6 +346,10 @@ class CellConfig:
     r0_ohm: list[float] = required("R0(SOC), Eq. (8)")
     r1_ohm: list[float] = required("R1(SOC), Eq. (9)")
     tau1_s: list[float] = required("tau1(SOC), Eq. (9)")
+    # A second RC branch in series with the first (both as Eq. (9)): the fast (tau1) and the slow (tau2)
+    # polarisation. Empty: the paper's first-order cell.
+    r2_ohm: list[float] = schema_field([], "R2(SOC) of a second RC branch; empty: one branch", numbers=True)
+    tau2_s: list[float] = schema_field([], "tau2(SOC) of the second RC branch", numbers=True)
     voltage_nominal_v: float = required(
         "nominal cell voltage for pack ratings (Sec. VI-C)",
         gt=0,
@@ -365,6 +369,8 @@ class CellConfig:
     r0_ohm_by_temperature: list[list[float]] = schema_field([], "R0(SOC, T)")
     r1_ohm_by_temperature: list[list[float]] = schema_field([], "R1(SOC, T)")
     tau1_s_by_temperature: list[list[float]] = schema_field([], "tau1(SOC, T)")
+    r2_ohm_by_temperature: list[list[float]] = schema_field([], "R2(SOC, T) (a cell with r2_ohm)")
+    tau2_s_by_temperature: list[list[float]] = schema_field([], "tau2(SOC, T) (a cell with r2_ohm)")
 
 
 @dataclass

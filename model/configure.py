@@ -51,12 +51,26 @@ def _check_cell(cell: CellConfig, key: str) -> None:
     _increasing(cell.soc, f"{key}.soc")
     if cell.soc[0] > 0 or cell.soc[-1] < 1:
         raise ConfigError(f"{key}.soc={cell.soc!r}: expected breakpoints spanning [0, 1]")
-    for name in ("ocv_v", "r0_ohm", "r1_ohm", "tau1_s"):
+    if bool(cell.r2_ohm) != bool(cell.tau2_s):
+        given, missing = ("r2_ohm", "tau2_s") if cell.r2_ohm else ("tau2_s", "r2_ohm")
+        raise ConfigError(f"{key}.{given} is given but {key}.{missing} is empty: a second RC branch needs both")
+    for name in ("r2_ohm", "tau2_s"):
+        if getattr(cell, f"{name}_by_temperature") and not cell.r2_ohm:
+            raise ConfigError(
+                f"{key}.{name}_by_temperature is given but {key}.r2_ohm is empty: a second RC branch needs "
+                f"{key}.r2_ohm and {key}.tau2_s too"
+            )
+    for name in ("ocv_v", "r0_ohm", "r1_ohm", "tau1_s", *cell_rc2_tables(cell)):
         table = getattr(cell, name)
         if len(table) != n:
             raise ConfigError(f"{key}.{name}: has {len(table)} values, expected {n} (one per {key}.soc breakpoint)")
         if any(not (v > 0) for v in table):
             raise ConfigError(f"{key}.{name}={list(table)!r}: expected positive values")
+
+
+def cell_rc2_tables(cell: CellConfig) -> tuple[str, ...]:
+    """The second RC branch's tables, where the cell has one."""
+    return ("r2_ohm", "tau2_s") if cell.r2_ohm else ()
 
 
 WARNED_ONCE: set[str] = set()
@@ -83,7 +97,7 @@ def _check_thermal(b: BatteryConfig, dt: float) -> None:
     n_soc, n_t = len(cell.soc), len(cell.temperature_k)
     if n_t < 2:
         raise ConfigError(f"battery.cell.temperature_k={cell.temperature_k!r}: expected at least two breakpoints")
-    for name in ("ocv_v", "r0_ohm", "r1_ohm", "tau1_s"):
+    for name in ("ocv_v", "r0_ohm", "r1_ohm", "tau1_s", *cell_rc2_tables(cell)):
         key = f"battery.cell.{name}_by_temperature"
         table = getattr(cell, f"{name}_by_temperature")
         if len(table) != n_soc or any(len(row) != n_t for row in table):

@@ -1,7 +1,7 @@
 """A measured current replayed through the pack: the same cell step as every run (model/battery.py).
 
 The time loop (model/timeloop.py) asks the pack for a power; a measured test gives its current. So
-this drives the pack's own step, battery.advance (isothermal) or advance_thermal (lumped), with the
+this drives the pack's own step, battery.pack_step (isothermal or lumped, one RC branch or two), with the
 current of each step given, on a uniform grid: a single cell is a pack of one (1S1P), a module the
 hierarchical pack of its arrangement, each series group with its own voltage.
 """
@@ -39,7 +39,7 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
     thermal_p = thermal.params(b, dt)
     state = battery.initial_state(b, p)
     w = battery.work_arrays(p)
-    step = battery.advance_thermal if thermal_p.lumped else battery.advance
+    step = battery.pack_step(p, thermal_p)
     n = time_s.size
     g = battery.series_groups(p)
     pack_v = np.empty(n)

@@ -18,7 +18,8 @@ step. Conduction to the group's mean is taken from the temperatures at the
 start of the step, so its flows over a group sum to zero and move no heat in
 or out (stable while k dt / C <= 1/2, which the config check enforces).
 
-OCV, R0, R1 and tau1 follow the cell's 2-D tables (SOC x T), bilinear
+OCV, R0, R1 and tau1 (and R2, tau2 of a cell with a second RC branch)
+follow the cell's 2-D tables (SOC x T), bilinear
 within each cell of the grid and held at the edges of the temperature range
 (Simscape's table-based battery interpolates the same way, with
 nearest-value extrapolation in T).
@@ -46,12 +47,14 @@ from .config import BatteryConfig, CellConfig
 from .jit import inline_cell_kernel, kernel
 
 TABLES = ("ocv_v", "r0_ohm", "r1_ohm", "tau1_s")
+TABLES_RC2 = ("r2_ohm", "tau2_s")  # a cell's second RC branch, in a surface of its own (surface_rc2)
 
 
 class ThermalParams(NamedTuple):
     lumped: bool
     t_bp: np.ndarray  # (M,) K, temperature breakpoints
     surface: np.ndarray  # ((K-1) (M-1) 16,): per grid cell (k, m), c0 + c1 s + c2 T + c3 s T of ocv, r0, r1, tau
+    surface_rc2: np.ndarray  # ((K-1) (M-1) 8,): the same of r2, tau2 (a cell with a second RC branch; else zeros)
     decay: float  # exp(-h dt / C): how much of T - T_coolant is left after a step
     gain_k_per_w: float  # the temperature a constant heat source adds over a step, per watt
     coolant_k: float
@@ -64,9 +67,10 @@ class ThermalParams(NamedTuple):
 
 
 LINE_VALUES = 10  # per cell: (A, B) of OCV, R0, R1, tau1 (f = A + B s at its temperature), and of dOCV/dT
+LINE_VALUES_RC2 = 4  # per cell with a second RC branch: (A, B) of R2 and tau2
 
 
-def bilinear_surface(cell: CellConfig) -> np.ndarray:
+def bilinear_surface(cell: CellConfig, tables: tuple[str, ...] = TABLES) -> np.ndarray:
     """Each 2-D table as c0 + c1 s + c2 T + c3 s T per grid cell: bilinear, at three FMAs per value.
 
     Flat, the 16 numbers of a grid cell side by side: one cache line and a
@@ -74,8 +78,8 @@ def bilinear_surface(cell: CellConfig) -> np.ndarray:
     """
     soc = np.asarray(cell.soc, float)
     t = np.asarray(cell.temperature_k, float)
-    out = np.zeros((16, soc.size - 1, t.size - 1))
-    for q, name in enumerate(TABLES):
+    out = np.zeros((4 * len(tables), soc.size - 1, t.size - 1))
+    for q, name in enumerate(tables):
         f = np.asarray(getattr(cell, f"{name}_by_temperature"), float)
         for k in range(soc.size - 1):
             for m in range(t.size - 1):
@@ -102,6 +106,7 @@ def params(c: BatteryConfig, dt: float) -> ThermalParams:
         lumped=lumped,
         t_bp=np.asarray(c.cell.temperature_k if lumped else [0.0, 1.0], float),
         surface=bilinear_surface(c.cell) if lumped else np.zeros(16),
+        surface_rc2=bilinear_surface(c.cell, TABLES_RC2) if lumped and c.cell.r2_ohm else np.zeros(8),
         decay=decay,
         gain_k_per_w=gain,
         coolant_k=t.coolant_temperature_k,
@@ -170,6 +175,19 @@ def read_tables(k, temp, t_bp, surface, cell_lines, segments, temperatures, g, j
         cell_lines[g, j, 2 * q + 1] = surface[c + 4 * q + 1] + surface[c + 4 * q + 3] * t
     cell_lines[g, j, 8] = surface[c + 2] if inside else 0.0
     cell_lines[g, j, 9] = surface[c + 3] if inside else 0.0
+
+
+@inline_cell_kernel
+def read_tables_rc2(k, temp, t_bp, surface_rc2, cell_lines_rc2, g, j):
+    """read_tables() of the second RC branch: cell (g, j)'s R2 and tau2 at temp on SOC segment k, as lines.
+
+    Called with read_tables() and the same k and temp, so both branches' lines are of one state.
+    """
+    c, t, _ = _grid_cell(k, temp, t_bp)
+    c = c // 2  # _grid_cell's offset counts 16 values a grid cell; this surface holds 8
+    for q in range(2):
+        cell_lines_rc2[g, j, 2 * q] = surface_rc2[c + 4 * q] + surface_rc2[c + 4 * q + 2] * t
+        cell_lines_rc2[g, j, 2 * q + 1] = surface_rc2[c + 4 * q + 1] + surface_rc2[c + 4 * q + 3] * t
 
 
 @kernel

@@ -695,7 +695,12 @@ def _loop(
         # 4. the pack delivers it; every flow is booked over the distance the
         # step travelled, so kinetic energy and work close step by step
         if hp.lumped:
-            pack = battery.advance_thermal(state, pp, dt, w, i_step, track_cells, hp)
+            if pp.two_rc:
+                pack = battery.advance_thermal_2rc(state, pp, dt, w, i_step, track_cells, hp)
+            else:
+                pack = battery.advance_thermal(state, pp, dt, w, i_step, track_cells, hp)
+        elif pp.two_rc:
+            pack = battery.advance_2rc(state, pp, dt, w, i_step, track_cells, hp)
         else:
             pack = battery.advance(state, pp, dt, w, i_step, track_cells, hp)
         e_pack, r_pack, soc_pack = pack.e_pack_v, pack.r_pack_ohm, pack.soc_pack
