@@ -22,6 +22,12 @@ discharges (measured voltage plus the fitted R0 i + v1), so the OCV table resolv
 end between the rest points. Parameters come from scipy.optimize.least_squares; their 95 % confidence
 intervals from its Jacobian (covariance s^2 (J^T J)^-1, s^2 the residual variance).
 
+**The second RC branch.** Every window is also fitted with two branches in series (tau1 below
+TAU_SPLIT_S, tau2 above it: the fast and the slow polarisation, ordered by their bounds). A calibration
+with ``rc_branches: 2`` writes the tables of that fit. Only a window that holds the hour-long rest
+identifies the slow branch; where a fit holds tau2 at a bound (the window too short to see it), the
+tables take R1, tau1, R2, tau2 from the nearest pulses that identify them, as R1 and tau1 of one branch.
+
 **The heat.** From a cycler record and its thermocouples, the cell's heat capacity C and conductance
 to ambient h follow from C dT/dt = q - h (T - T_ambient), q = i (OCV(SOC) - v) from the measured current
 and voltage and the fitted OCV, integrated exactly per sample (model/thermal.py's step).
@@ -61,6 +67,14 @@ class PulseFit:
     samples: int
     rms_2rc_mv: float  # the same window with a second RC branch: what it would gain
     relaxed: bool  # the window holds a long rest after a low-current discharge: it identifies R1 and tau1
+    # the second-order fit of the same window: R0, R1, tau1 (the fast branch), R2, tau2 (the slow one)
+    r0_2rc_ohm: float
+    r1_2rc_ohm: float
+    tau1_2rc_s: float
+    r2_ohm: float
+    tau2_s: float
+    ci95_2rc: tuple[float, float, float, float, float]  # of R0, R1, tau1, R2, tau2
+    slow_identified: bool  # relaxed, and tau2 came out inside its bounds (not held at one)
 
 
 @dataclass(frozen=True)
@@ -128,6 +142,20 @@ def ocv_curve(soc, ocv):
     return PchipInterpolator(soc, ocv, extrapolate=True)
 
 
+# The second-order fit's bounds: the fast branch below TAU_SPLIT_S, the slow one above it, so the two stay
+# ordered (tau1 < tau2) and neither can take the other's place.
+TAU_SPLIT_S = 100.0
+BOUNDS_2RC = ([1e-5, 1e-6, 1.0, 1e-6, TAU_SPLIT_S], [0.1, 0.1, TAU_SPLIT_S, 0.1, 1e5])
+BRANCH_TABLES = {
+    1: {"r0_ohm": "r0_ohm", "r1_ohm": "r1_ohm", "tau1_s": "tau1_s"},
+    2: {"r0_ohm": "r0_2rc_ohm", "r1_ohm": "r1_2rc_ohm", "tau1_s": "tau1_2rc_s", "r2_ohm": "r2_ohm", "tau2_s": "tau2_s"},
+}  # per number of RC branches: each written table, and the PulseFit field it is read from
+
+
+def _at_bound(value, lower, upper, rel=0.01):
+    return value <= lower * (1.0 + rel) or value >= upper * (1.0 - rel)
+
+
 def _window_model(t, i, ocv, x, branches):
     v = ocv - x[0] * i
     for b in range(branches):
@@ -143,8 +171,13 @@ def fit_temperature(
     pulse_max_s: float,
     rest_min_s: float,
     shown: str,
+    branches: int = 1,
 ) -> TemperatureFit:
-    """OCV, R0, R1, tau1 at each pulse of one HPPC file, and the capacity it delivers (see the module doc)."""
+    """OCV, R0, R1, tau1 at each pulse of one HPPC file, and the capacity it delivers (see the module doc).
+
+    Every pulse is fitted with one RC branch and with two; branches (1 or 2) says which fit the pseudo-OCV
+    of the low-current discharges is read with, so the OCV table is the one of the cell it goes with.
+    """
     if test.current_a is None or test.voltage_v is None or test.mode is None or test.step is None:
         raise CalibrationError(f"{shown}: an HPPC file needs time, current, voltage, step and mode columns")
     t, v = test.time_s, test.voltage_v
@@ -215,13 +248,13 @@ def fit_temperature(
             return (_window_model(tw, iw, ocv, x, branches) - vw)[c] * wt
 
         r, ci = _fit(res, [2e-3, 2e-3, 60.0], [1e-5, 1e-6, 1.0], [0.1, 0.1, 1e4], what)
-        r2, _ = _fit(
+        r2, ci2 = _fit(
             lambda x: res(x, branches=2),
             [r.x[0], r.x[1] * 0.5, 30.0, r.x[1] * 0.5, 600.0],
-            [1e-5, 1e-6, 1.0, 1e-6, 100.0],
-            [0.1, 0.1, 100.0, 0.1, 1e5],
+            *BOUNDS_2RC,
             what + " (2 RC)",
         )
+        relaxed = bool(window == "relaxation" or after_low.any())
         fits.append(
             PulseFit(
                 file=shown,
@@ -239,7 +272,14 @@ def fit_temperature(
                 residual_max_mv=1e3 * float(np.max(np.abs(r.fun / np.maximum(weight, 1e-12)))),
                 samples=int(r.fun.size),
                 rms_2rc_mv=1e3 * math.sqrt(float(np.sum(r2.fun**2) / np.sum(weight**2))),
-                relaxed=bool(window == "relaxation" or after_low.any()),
+                relaxed=relaxed,
+                r0_2rc_ohm=float(r2.x[0]),
+                r1_2rc_ohm=float(r2.x[1]),
+                tau1_2rc_s=float(r2.x[2]),
+                r2_ohm=float(r2.x[3]),
+                tau2_s=float(r2.x[4]),
+                ci95_2rc=tuple(float(c) for c in ci2),
+                slow_identified=relaxed and not _at_bound(r2.x[4], BOUNDS_2RC[0][4], BOUNDS_2RC[1][4]),
             )
         )
         if window != "sequence" or low is None:
@@ -248,13 +288,19 @@ def fit_temperature(
         w = slice(starts[n] - 1, rr[low][1] if n + 1 < len(pulses) else len(t))
         tw, iw, vw, sw = t[w], test.current_a[w], v[w], soc[w]
         # R1 and tau1 of the nearest pulse whose window identifies them (the last pulse's has no long rest)
-        known = [f for f in fits if f.relaxed] or fits
-        r1, tau = known[-1].r1_ohm, known[-1].tau1_s
-        v1 = rc_voltage(tw, iw, r1, tau)
+        if branches == 2:
+            known = [f for f in fits if f.slow_identified] or [f for f in fits if f.relaxed] or fits
+            f = known[-1]
+            v1 = rc_voltage(tw, iw, f.r1_2rc_ohm, f.tau1_2rc_s) + rc_voltage(tw, iw, f.r2_ohm, f.tau2_s)
+            r0 = r2.x[0]
+        else:
+            known = [f for f in fits if f.relaxed] or fits
+            v1 = rc_voltage(tw, iw, known[-1].r1_ohm, known[-1].tau1_s)
+            r0 = r.x[0]
         sel = np.arange(rr[low][0], w.stop) - w.start
         sel = sel[np.unique(np.linspace(0, sel.size - 1, 16).round().astype(int))][1:]
         dense_s += sw[sel].tolist()
-        dense_v += (vw[sel] + r.x[0] * iw[sel] + v1[sel]).tolist()
+        dense_v += (vw[sel] + r0 * iw[sel] + v1[sel]).tolist()
     pts_soc, pts_ocv = np.r_[rest_soc, dense_s], np.r_[rest_ocv, dense_v]
     order = np.argsort(pts_soc)
     pts_soc, pts_ocv = pts_soc[order], pts_ocv[order]
@@ -267,19 +313,28 @@ def fit_temperature(
     return TemperatureFit(shown, temperature_k, capacity, ocv_soc, ocv_v, fits)
 
 
-def tables_on_grid(fits: list[TemperatureFit], soc_grid: list[float]) -> dict[str, np.ndarray]:
-    """The 2-D tables (SOC x T) on soc_grid: OCV interpolated from each file's points, R0, R1, tau1 from its
-    pulses (held beyond the first and last); CalibrationError where the OCV does not rise with SOC."""
+def tables_on_grid(fits: list[TemperatureFit], soc_grid: list[float], branches: int = 1) -> dict[str, np.ndarray]:
+    """The 2-D tables (SOC x T) on soc_grid: OCV interpolated from each file's points, R0, R1, tau1 (and R2,
+    tau2 with branches=2) from its pulses (held beyond the first and last); CalibrationError where the OCV
+    does not rise with SOC."""
     grid = np.asarray(soc_grid, float)
-    out = {name: np.zeros((grid.size, len(fits))) for name in ("ocv_v", "r0_ohm", "r1_ohm", "tau1_s")}
+    fields = BRANCH_TABLES[branches]
+    out = {name: np.zeros((grid.size, len(fits))) for name in ("ocv_v", *fields)}
     for m, f in enumerate(fits):
         out["ocv_v"][:, m] = ocv_curve(f.ocv_soc, f.ocv_v)(grid)
-        # R0 from every pulse; R1 and tau1 from those whose window holds the long rest that identifies them
-        for name in ("r0_ohm", "r1_ohm", "tau1_s"):
-            use = [p for p in f.pulses if p.relaxed or name == "r0_ohm"] or f.pulses
+        # R0 from every pulse; the branches from those whose window holds the long rest that identifies them,
+        # and with two branches, whose slow branch came out inside its bounds (else the nearest that did)
+        for name, source in fields.items():
+            if name == "r0_ohm":
+                use = f.pulses
+            elif branches == 2:
+                use = [p for p in f.pulses if p.slow_identified] or [p for p in f.pulses if p.relaxed]
+            else:
+                use = [p for p in f.pulses if p.relaxed]
+            use = use or f.pulses
             ps = np.array([p.soc for p in use])
             order = np.argsort(ps)
-            vals = np.array([getattr(p, name) for p in use])
+            vals = np.array([getattr(p, source) for p in use])
             out[name][:, m] = np.interp(grid, ps[order], vals[order])
         dv = np.diff(out["ocv_v"][:, m])
         if (dv <= 0).any():

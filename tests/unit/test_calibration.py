@@ -14,9 +14,10 @@ def ocv(soc):
     return 3.4 + 0.8 * soc
 
 
-def synthetic_hppc(pulses=5, ocv=ocv):
+def synthetic_hppc(pulses=5, ocv=ocv, branches=((R1, TAU),)):
     """A CC charge, 1 h rest, then per pulse: 30 s at 30 A, 40 s rest, 10 s at -20 A, 10 A for a step of
-    SOC, 1 h rest; finally 10 A to SOC 0. Voltage from the exact 1-RC cell, current held since the row before."""
+    SOC, 1 h rest; finally 10 A to SOC 0. Voltage from the exact cell of these RC branches (R, tau), current
+    held since the row before."""
     steps = [(-1, 1, 1.0, 60.0, -10.0), (0, 2, 60.0, 3600.0, 0.0)]
     step_ah = 0.9 / pulses * CAPACITY_AH
     for _ in range(pulses):
@@ -42,7 +43,7 @@ def synthetic_hppc(pulses=5, ocv=ocv):
     mode += [1] * n
     q = np.cumsum(np.r_[0.0, np.diff(t) * cur[1:]]) / 3600.0
     soc = 1.0 - (q - full) / (q[-1] - full)
-    v = ocv(soc) - R0 * cur - calibration.rc_voltage(t, cur, R1, TAU)
+    v = ocv(soc) - R0 * cur - sum(calibration.rc_voltage(t, cur, r, tau) for r, tau in branches)
     return MeasuredTest(
         "synthetic.csv", t, cur, v, np.array(step, float), np.array(mode), None, None, None, np.arange(t.size) + 1
     )
@@ -117,3 +118,36 @@ def test_a_fit_that_does_not_converge_is_refused_naming_file_pulse_and_soc(monke
         calibration.CalibrationError, match=r"synthetic.csv: pulse 1 \(line \d+, SOC 1.000\): .*not converge"
     ):
         calibration.fit_temperature(synthetic_hppc(), 298.15, "sequence", 20.0, 60.0, 1800.0, "synthetic.csv")
+
+
+FAST, SLOW = (1.0e-3, 30.0), (1.5e-3, 600.0)  # a two-branch cell: the fast and the slow polarisation
+
+
+@pytest.fixture(scope="module")
+def fitted_2rc():
+    test = synthetic_hppc(branches=(FAST, SLOW))
+    return calibration.fit_temperature(test, 298.15, "sequence", 20.0, 60.0, 1800.0, "synthetic.csv", branches=2)
+
+
+def test_on_a_two_branch_cell_both_branches_are_recovered_where_the_window_holds_the_long_rest(fitted_2rc):
+    relaxed = [p for p in fitted_2rc.pulses if p.slow_identified]
+    assert len(relaxed) >= 4
+    for p in relaxed:
+        assert p.r0_2rc_ohm == pytest.approx(R0, rel=0.01)
+        assert (p.r1_2rc_ohm, p.tau1_2rc_s) == pytest.approx(FAST, rel=0.02)
+        assert (p.r2_ohm, p.tau2_s) == pytest.approx(SLOW, rel=0.02)
+        assert p.rms_2rc_mv < 0.05 < p.residual_rms_mv  # the first-order fit cannot follow both
+
+
+def test_the_two_branch_tables_hold_r2_and_tau2_with_tau1_below_tau2(fitted_2rc):
+    grid = [0.0, 0.25, 0.5, 0.75, 1.0]
+    tables = calibration.tables_on_grid([fitted_2rc], grid, branches=2)
+    assert set(tables) == {"ocv_v", "r0_ohm", "r1_ohm", "tau1_s", "r2_ohm", "tau2_s"}
+    assert np.all(tables["tau1_s"] < calibration.TAU_SPLIT_S)
+    assert np.all(tables["tau2_s"] > calibration.TAU_SPLIT_S)
+    np.testing.assert_allclose(tables["tau2_s"][:, 0], SLOW[1], rtol=0.02)
+    np.testing.assert_allclose(tables["r2_ohm"][:, 0], SLOW[0], rtol=0.02)
+
+
+def test_the_one_branch_tables_have_no_second_branch(fitted):
+    assert set(calibration.tables_on_grid([fitted], [0.0, 0.5, 1.0])) == {"ocv_v", "r0_ohm", "r1_ohm", "tau1_s"}
