@@ -37,6 +37,23 @@ def test_a_replayed_constant_current_gives_the_first_order_cells_closed_form(fla
     assert np.abs(r.pack_voltage_v[1:] - (OCV - 20.0 * R0 - v1_mean)).max() < 1e-9
 
 
+def test_a_replayed_constant_current_gives_the_second_order_cells_closed_form(flat_cell):
+    r2, tau2 = 1.5e-3, 900.0
+    cell = dataclasses.replace(flat_cell.cell, r2_ohm=[r2, r2], tau2_s=[tau2, tau2])
+    t = np.arange(0.0, 601.0, 1.0)
+    r = replay(dataclasses.replace(flat_cell, cell=cell), t, np.full(t.size, 20.0))
+    v1_mean = 20.0 * R1 * (1.0 - TAU * (np.exp(-(t[1:] - 1.0) / TAU) - np.exp(-t[1:] / TAU)))
+    v2_mean = 20.0 * r2 * (1.0 - tau2 * (np.exp(-(t[1:] - 1.0) / tau2) - np.exp(-t[1:] / tau2)))
+    assert np.abs(r.pack_voltage_v[1:] - (OCV - 20.0 * R0 - v1_mean - v2_mean)).max() < 1e-9
+
+
+def test_the_shipped_two_branch_cell_steps_with_its_second_branch():
+    v = validation.load(os.path.join(ROOT, "conf", "validation", "cell_1c_2rc.yaml"))
+    b = validation.battery_config(v, None)
+    p = battery.params(b, 1.0)
+    assert p.two_rc and np.all(np.asarray(b.cell.tau1_s) < np.asarray(b.cell.tau2_s))
+
+
 def test_a_replay_counts_the_charge_it_delivers(flat_cell):
     t = np.arange(0.0, 361.0, 1.0)
     r = replay(flat_cell, t, np.full(t.size, 10.0))
