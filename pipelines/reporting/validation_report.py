@@ -92,6 +92,10 @@ def _fmt(x, digits=1) -> str:
     return f"{x:.{digits}f}"
 
 
+# The rows of ours beside the reference figures: the validations cell_1c<suffix> and module_1c<suffix>.
+OURS = (("", "1-RC"), ("_2rc", "2-RC"))
+
+
 def table(summaries: dict[str, dict], reference: dict) -> tuple[pd.DataFrame, str]:
     """Every validation's figures, and the reference figures beside them (markdown and a CSV frame)."""
     rows = []
@@ -114,17 +118,20 @@ def table(summaries: dict[str, dict], reference: dict) -> tuple[pd.DataFrame, st
             }
         )
     df = pd.DataFrame(rows)
-    cell = summaries.get("cell_1c", {})
-    module = summaries.get("module_1c", {})
-    groups = module.get("group_voltage_rmse_mv")
     md = [
         "| model | cell 1C voltage (mV) | cell 1C temperature (K) | module 1C pack voltage (mV) | "
         "module 1C series groups (mV) |",
         "|---|---|---|---|---|",
     ]
-    if cell or module:
+    for suffix, branches in OURS:
+        cell = summaries.get(f"cell_1c{suffix}", {})
+        module = summaries.get(f"module_1c{suffix}", {})
+        groups = module.get("group_voltage_rmse_mv")
+        if not (cell or module):
+            continue
         md.append(
-            "| **ours**: 1-RC fitted from the HPPC (`battery.cell=nissan_leaf_2013`), groups from the 0.3C test | "
+            f"| **ours**: {branches} fitted from the HPPC (`battery.cell={cell.get('cell', module.get('cell'))}`), "
+            "groups from the 0.3C test | "
             f"{_fmt(cell.get('voltage_rmse_mv'))} (max {_fmt(cell.get('voltage_max_error_mv'), 0)}) | "
             f"{_fmt(cell.get('temperature_rmse_k'), 2)} | {_fmt(module.get('pack_voltage_rmse_mv'))} | "
             + (f"{min(groups):.0f} to {max(groups):.0f}" if groups else "-")
@@ -164,7 +171,7 @@ def table(summaries: dict[str, dict], reference: dict) -> tuple[pd.DataFrame, st
 def run(
     summary_paths: list[str],
     trace_paths: list[str],
-    fit_path: str | None,
+    fit_paths: list[str],
     reference_path: str,
     report_conf_path: str,
     table_md: str,
@@ -181,7 +188,7 @@ def run(
             summaries[name] = json.load(fh)
         figure(name, summaries[name], pd.read_parquet(t_path), f_path, render)
     df, md = table(summaries, read_yaml(reference_path))
-    if fit_path:
+    for fit_path in fit_paths:
         with open(fit_path) as fh:
             md += "\n" + fit_table(json.load(fh))
     write_csv(df, table_csv)
@@ -191,6 +198,7 @@ def run(
 def fit_table(fit: dict) -> str:
     """The fitted parameters with their 95 % confidence intervals, a row per pulse, and the 2-RC verdict."""
     rc = fit["second_rc"]
+    two_rc = fit.get("rc_branches", 1) == 2
     out = [
         f"Cell `{fit['name']}`: capacity {fit['capacity_ah']:.3f} Ah (rated 33.1 Ah); at each HPPC temperature "
         + ", ".join(f"{float(k) - 273.15:.0f} degC {v:.3f} Ah" for k, v in fit["capacity_ah_by_temperature"].items())
@@ -205,8 +213,30 @@ def fit_table(fit: dict) -> str:
             if rc["pays"]
             else f"less than {100 * rc['threshold_rel']:.0f} %, so it does not pay"
         )
-        + " (the model runs one).",
+        + (
+            " (this set runs one; a calibration with `rc_branches: 2` writes the set with two)."
+            if not two_rc
+            else " (this set runs two: R1, tau1 and R2, tau2 of each pulse's second-order fit)."
+        ),
         "",
+    ]
+    if two_rc:
+        out += [
+            "| file | pulse | line | T (degC) | SOC | R0 (mOhm) | R1 (mOhm) | tau1 (s) | R2 (mOhm) | tau2 (s) "
+            "| 2-RC rms (mV) | R2, tau2 used |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        ]
+        for p in fit["pulses"]:
+            ci = p["ci95_2rc"]
+            out.append(
+                f"| {os.path.basename(p['file'])} | {p['pulse']} | {p['line']} | {p['temperature_k'] - 273.15:.0f} | "
+                f"{p['soc']:.3f} | {1e3 * p['r0_2rc_ohm']:.3f} +- {1e3 * ci[0]:.3f} | "
+                f"{1e3 * p['r1_2rc_ohm']:.3f} +- {1e3 * ci[1]:.3f} | {p['tau1_2rc_s']:.0f} +- {ci[2]:.0f} | "
+                f"{1e3 * p['r2_ohm']:.3f} +- {1e3 * ci[3]:.3f} | {p['tau2_s']:.0f} +- {ci[4]:.0f} | "
+                f"{p['rms_2rc_mv']:.2f} | {'yes' if p['slow_identified'] else 'no: no long rest in its window'} |"
+            )
+        return "\n".join(out) + "\n"
+    out += [
         "| file | pulse | line | T (degC) | SOC | OCV (V) | R0 (mOhm) | R1 (mOhm) | tau1 (s) | residual rms / max (mV) "
         "| 2-RC rms (mV) | R1, tau1 used |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",

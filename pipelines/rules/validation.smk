@@ -100,9 +100,11 @@ rule validation_report:
     input:
         summaries=[f"results/validation/{n}/summary.json" for n in VALIDATIONS],
         traces=[f"results/validation/{n}/traces.parquet" for n in VALIDATIONS],
-        # the fitted parameters' table: of the first validation's cell, if the workflow fits it
-        fits=[f"results/calibration/{v['cell']}/fit.json" for v in VALIDATIONS.values() if v["cell"] in CALIBRATIONS][
-            :1
+        # the fitted parameters' tables: of each validated cell the workflow fits, in the validations' order
+        fits=[
+            f"results/calibration/{cell}/fit.json"
+            for cell in dict.fromkeys(v["cell"] for v in VALIDATIONS.values())
+            if cell in CALIBRATIONS
         ],
         reference=os.path.join(CONF, "measured", "reference_figures.yaml"),
         report_conf=os.path.join(CONF, "report.yaml"),

@@ -11,7 +11,7 @@ joblog.start(sm)
 validation_report.run(
     list(sm.input.summaries),
     list(sm.input.traces),
-    next(iter(sm.input.fits), None),
+    list(sm.input.fits),
     sm.input.reference,
     sm.input.report_conf,
     sm.output.table_md,
