@@ -3,11 +3,11 @@
     python benchmarks/validation.py [--repeats 3]
 
 Times, in process and from the committed files (no Snakemake): pipelines.measurement.calibration.fit on
-conf/calibration/nissan_leaf_2013.yaml (three HPPC files, 30 pulses, and the heat), pipelines.measurement.groups.fit
-on the 0.3C module test, and pipelines.measurement.validation.validate of each conf/validation/*.yaml. Prints the
-median of the repeats (the first call of the replay compiles the pack's step, which numba then caches on
-disk: run once before timing on a fresh clone). Times are printed, not asserted; on a machine others
-share, quote medians of one run.
+each conf/calibration/*.yaml (nissan_leaf_2013: three HPPC files, 30 pulses, and the heat),
+pipelines.measurement.groups.fit on the 0.3C module test, and pipelines.measurement.validation.validate of each
+conf/validation/*.yaml. Prints the median of the repeats (the first call of the replay compiles the pack's
+step, which numba then caches on disk: run once before timing on a fresh clone). Times are printed, not
+asserted; on a machine others share, quote medians of one run.
 """
 
 from __future__ import annotations
@@ -41,16 +41,14 @@ def main() -> None:
     args = ap.parse_args()
     names = validation._yaml_names(os.path.join(CONF, "validation"))
     settings = {n: validation.load(os.path.join(CONF, "validation", f"{n}.yaml")) for n in names}
-    validation.validate(settings[names[0]], CONF)  # compile the pack's step once
-    rows = [
-        (
-            "calibrate_cell nissan_leaf_2013",
-            timed(
-                lambda: calibration.fit(calibration.load(os.path.join(CONF, "calibration", "nissan_leaf_2013.yaml"))),
-                args.repeats,
-            ),
-        )
-    ]
+    first_of_cell = {v.cell: v for v in reversed(settings.values())}
+    for v in first_of_cell.values():  # compile each pack step once (a cell set with two RC branches has its own)
+        validation.validate(v, CONF)
+    rows = []
+    for c in validation._yaml_names(os.path.join(CONF, "calibration")):
+        path = os.path.join(CONF, "calibration", f"{c}.yaml")
+        fit = timed(lambda path=path: calibration.fit(calibration.load(path)), args.repeats)
+        rows.append((f"calibrate_cell {c}", fit))
     for n, v in settings.items():
         if v.fits_groups:
             rows.append((f"fit_groups {v.groups} (from {n})", timed(lambda v=v: groups.fit(v, CONF), args.repeats)))
