@@ -58,6 +58,12 @@ labels:
   climbable_grade_static_deg: "Climbable grade, static bound (deg)"
   time_up_slope_s: "Time up the slope (s)"
   velocity_max_kmh: "Highest speed reached (km/h)"
+  lap_time_s: "Flying lap time (s)"
+  lap_energy_kwh: "Flying lap energy (kWh)"
+  speed_min_kmh: "Lowest speed on the lap (km/h)"
+  lateral_accel_max_mps2: "Peak lateral acceleration (m/s2)"
+  laps_completed: "Laps completed in 4 h (-)"
+  duration_s: "Time driven, to the end or the cut-off (s)"
 
 # Columns of the per-study tables (report/tables/study_<name>.csv), after the axes.
 study_table:
@@ -90,6 +96,9 @@ tyre_figure:
 extra_figures:
   runs: "Speed and distance against time, a line per point; the dotted lines are the scenario's event distances, a dot where each run passes them."
   pack: "The pack against time, a line per point: the spread of its module SOCs (the dotted line is the 1 % that counts as balanced), the spread of its cell voltages and, with thermal cells (battery.thermal.model=lumped), the hottest cell's temperature."
+  lap_track: "The course seen from above, a panel per point, coloured by the driven speed on the flying lap (the second lap of a standing start), on one colour scale; the triangle is the start line."
+  lap_speed: "Speed against the distance from the start line on the flying lap, a panel per point: the grip limit of the curvature (grey), the profile the closed-loop driver follows (the forward pass of the motor's envelope and traction, the backward pass of the brakes, under the grip limit) and the speed the full model drives (dashed); the course's height below."
+  lap_gg: "The g-g diagram of the flying lap, a panel per point: longitudinal acceleration (dv/dt) against lateral (v^2 kappa, left positive) at every written step, inside the friction ellipse of the surface's peak, mu g (the Magic Formula's D, the same along and across the tyre: a circle), and the one the profile plans with (dotted, cycle.grip_share of it)."
   motor_map: "Each point's operating points (shaft speed, torque; one per written step) on the efficiency map of its motor and drive, motoring above zero torque and generating below, inside the envelope (black); the legend gives each run's realised motor-and-drive efficiency."
 
 # Figures a rule of their own draws for a study (from more than its points' timeseries), shown in

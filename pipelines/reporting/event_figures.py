@@ -16,7 +16,9 @@
     |tau omega| generating, inside the torque envelope;
   - ``pack`` (:func:`pack_figure`): the spread of the module SOCs and of
     the cell voltages against time, and the hottest cell with thermal cells
-    (the balancing and thermal studies of issue 13).
+    (the balancing and thermal studies of issue 13);
+  - ``lap_track``, ``lap_speed``, ``lap_gg``: a lap of a track (issue 24),
+    pipelines/reporting/lap_figures.py.
 
 Every figure goes through pipelines.reporting.figures.save: deterministic bytes, and
 its plotted lines in ``figures/data/<name>.csv``.
@@ -30,6 +32,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from pipelines.reporting import lap_figures
 from pipelines.reporting.figures import STYLE, Render, save
 
 # Efficiency contours of the motor map figure.
@@ -348,7 +351,7 @@ def run_study_extra_figure(
     description: str,
     figure_path: str,
 ) -> None:
-    """Rule study_extra_figure: a study's `runs`, `motor_map` or `pack` figure from its points' timeseries.
+    """Rule study_extra_figure: a study's `runs`, `motor_map`, `pack` or lap figure from its points' timeseries.
 
     timeseries_paths: results/<study>/<point>/timeseries.parquet of each of `points`, in that order;
     axes: the study's axes, whose values label each run."""
@@ -379,7 +382,14 @@ def run_study_extra_figure(
     if kind == "pack":
         pack_figure(runs, description, figure_path, render)
         return
-    raise ValueError(f"{kind!r}: not a figure a study may ask for; expected runs, motor_map or pack")
+    if kind in lap_figures.KINDS:
+        lap_figures.lap_figure(
+            kind, {label: (ts, configs[label]) for label, ts in runs.items()}, description, figure_path, render
+        )
+        return
+    raise ValueError(
+        f"{kind!r}: not a figure a study may ask for; expected runs, motor_map, pack or {', '.join(lap_figures.KINDS)}"
+    )
 
 
 __all__ = [
