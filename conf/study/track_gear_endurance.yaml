@@ -3,12 +3,9 @@
 # loss-map motor, full throttle), so that laps in 4 h can join that decision
 # as an objective. Driven at the profile's pace (cycle.drive_share 0.9), the
 # paper's pack runs out before 4 h, so the laps count what the pack gives.
-# Out of the paper's report (in_report: false): run it with
-#   snakemake --cores 1 results/track_gear_endurance/summary.parquet
 description: "4 h endurance on the Baja endurance course over gear ratio and surface (loss-map motor)"
 scenario: endurance_track_4h
 mode: product
-in_report: false
 axes:
   motor.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt

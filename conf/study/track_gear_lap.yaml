@@ -2,13 +2,10 @@
 # over the gear ratio and the surfaces of conf/decision/gear.yaml's studies
 # (the loss-map motor, full throttle), so that it can join that decision as
 # an objective: a low gear tops out later on the straights, a high one
-# leaves the motor at its speed limit. Out of the paper's report
-# (in_report: false): run it with
-#   snakemake --cores 1 results/track_gear_lap/summary.parquet
+# leaves the motor at its speed limit.
 description: "Flying lap of the Baja endurance course over gear ratio and surface (loss-map motor)"
 scenario: lap
 mode: product
-in_report: false
 axes:
   motor.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt

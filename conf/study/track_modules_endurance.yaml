@@ -1,12 +1,10 @@
 # Issue 24: the 4 h endurance event on the Baja endurance course over the
-# pack's modules in series, 4, 5 and 6 (paper Table 6): a module more is
+# pack's modules in series, 4 to 8 (paper Table 6: 4, 5 and 6): a module more is
 # 5.52 kg more (the mass budget, docs/model.md) and 20 % more energy. Dry
-# dirt, G_r = 8. Out of the paper's report (in_report: false): run it with
-#   snakemake --cores 1 results/track_modules_endurance/summary.parquet
+# dirt, G_r = 8.
 description: "4 h endurance on the Baja endurance course over modules in series (dry dirt)"
 scenario: endurance_track_4h
 mode: product
-in_report: false
 axes:
   battery.modules_in_series: 4, 5, 6, 7, 8
 fixed:

@@ -235,6 +235,7 @@ def decision_text(table: pd.DataFrame, d: Decision) -> list[str]:
                 f"({p_worst['shortfall_max_of']}, {_condition(d, p_worst)}) and is on the front in {on} of "
                 f"{len(paper_rows)} condition(s)."
             )
+            lines[-1] += " " + _against_paper_text(against_paper(table, d), d, chosen)
     lines += ["", "Per condition:", ""]
     for _, g in groups:
         on_front = g[g["non_dominated"]]
@@ -261,6 +262,26 @@ def decision_text(table: pd.DataFrame, d: Decision) -> list[str]:
     return lines
 
 
+def _against_paper_text(cmp: pd.DataFrame, d: Decision, chosen: Any) -> str:
+    """How the recommended design compares with the paper's, objective by objective over the conditions."""
+    from pipelines.studies.study import format_value
+
+    if cmp.empty or chosen == d.paper:
+        return ""
+    ours, theirs = [c for c in cmp.columns if c.endswith(", short (%)")]
+    parts = []
+    for o in d.objectives:
+        rows = cmp[cmp["objective"] == o.label]
+        better = int((rows[ours] < rows[theirs]).sum())
+        worse = int((rows[ours] > rows[theirs]).sum())
+        same = len(rows) - better - worse
+        parts.append(f"{o.label}: better in {better}, worse in {worse}" + (f", the same in {same}" if same else ""))
+    return (
+        f"Against the paper's {format_value(d.paper)}, {d.design} = {format_value(chosen)} is, condition by "
+        f"condition, " + "; ".join(parts) + " (the values: the table below)."
+    )
+
+
 def _others_text(table: pd.DataFrame, d: Decision, chosen: Any) -> str:
     """What the designs beside the chosen one (its neighbours and the ends of the range) fall short on."""
     from pipelines.studies.study import format_value
@@ -276,6 +297,38 @@ def _others_text(table: pd.DataFrame, d: Decision, chosen: Any) -> str:
             f"{format_value(_item(v))} by {w['shortfall_max_pct']:.2f} % ({w['shortfall_max_of']}, {_condition(d, w)})"
         )
     return "Its neighbours and the ends of the range fall short by up to: " + "; ".join(parts) + "." if parts else ""
+
+
+def against_paper(table: pd.DataFrame, d: Decision) -> pd.DataFrame:
+    """The recommended design (overall) beside the paper's on every objective in every condition: a row per
+    condition and objective, each design's value and its shortfall from that condition's best (%).
+
+    Empty without a paper design among the table's."""
+    from pipelines.studies.study import format_value
+
+    if d.paper is None or not (table[d.design] == d.paper).any():
+        return pd.DataFrame()
+    chosen = _item(table.loc[table["recommended_overall"], d.design].iloc[0])
+    ours, theirs = f"{d.design} = {format_value(chosen)}", f"paper, {format_value(d.paper)}"
+    maximize = [o.maximize for o in d.objectives]
+    rows = []
+    groups = list(table.groupby(list(d.per), sort=False)) if d.per else [((), table)]
+    for _, g in groups:
+        short = shortfalls(g[[o.column for o in d.objectives]].to_numpy(dtype=float), maximize)
+        at = {v: int(np.flatnonzero((g[d.design] == v).to_numpy())[0]) for v in (chosen, d.paper)}
+        for k, o in enumerate(d.objectives):
+            rows.append(
+                {
+                    **{a: _item(g[a].iloc[0]) for a in d.per},
+                    "objective": o.label,
+                    "best": g[o.column].max() if o.maximize else g[o.column].min(),
+                    ours: _item(g[o.column].iloc[at[chosen]]),
+                    f"{ours}, short (%)": round(100.0 * short[at[chosen], k], 2),
+                    theirs: _item(g[o.column].iloc[at[d.paper]]),
+                    f"{theirs}, short (%)": round(100.0 * short[at[d.paper], k], 2),
+                }
+            )
+    return pd.DataFrame(rows)
 
 
 def front_table(table: pd.DataFrame, d: Decision) -> pd.DataFrame:
@@ -400,6 +453,7 @@ def run(
 
 
 __all__ = [
+    "against_paper",
     "decide",
     "decision_figure",
     "decision_text",

@@ -122,7 +122,7 @@ def study_sections(
 def decision_sections(decisions: dict[str, dict[str, Any]], tables: dict[str, str], level: str = "###") -> list[str]:
     """A section per decision: what it decides, the recommendation and why (from its table), its figure, its
     front (the non-dominated rows and the paper's design) and a link to the whole table."""
-    from pipelines.analysis.decision import Decision, decision_text, front_table
+    from pipelines.analysis.decision import Decision, against_paper, decision_text, front_table
     from pipelines.reporting.tables import markdown
 
     out: list[str] = []
@@ -139,6 +139,18 @@ def decision_sections(decisions: dict[str, dict[str, Any]], tables: dict[str, st
             "",
             *decision_text(table, d),
             "",
+        ]
+        cmp = against_paper(table, d)
+        if not cmp.empty:
+            out += [
+                markdown(
+                    cmp,
+                    "The recommended design beside the paper's on every objective: the value, and how far "
+                    "short of the condition's best",
+                ).rstrip(),
+                "",
+            ]
+        out += [
             f"![decision {name}](figures/decision_{name}.png)",
             "",
             f"*{d.description}: each objective against the first, a column per condition; the Pareto front "

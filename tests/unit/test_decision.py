@@ -142,6 +142,74 @@ def test_a_tie_goes_to_the_smaller_sum_of_shortfalls_then_to_the_first_design():
     assert decision._pick(worst, np.array([0.3, 0.2, 0.2]), np.array([True, True, True])) == 1
 
 
+LAPS = Decision(
+    name="laps",
+    path="conf/decision/laps.yaml",
+    description="Gear",
+    design="g",
+    per=("surface",),
+    objectives=(
+        Objective("acc", "time_s", "minimize", "time (s)"),
+        Objective("end", "laps", "maximize", "laps (-)"),
+    ),
+    rule="minimax_shortfall",
+    paper=7.0,
+)
+
+
+def _laps_table(rows):
+    df = pd.DataFrame(rows, columns=["surface", "g", "time_s", "laps"])
+    df["point"] = [f"g={g},surface={s}" for s, g in zip(df["surface"], df["g"], strict=True)]
+    summaries = {"acc": df[["point", "g", "surface", "time_s"]], "end": df[["point", "g", "surface", "laps"]]}
+    return decision.decide(decision.join(summaries, LAPS), LAPS)
+
+
+def test_designs_a_whole_lap_short_tie_exactly_and_the_tie_goes_to_the_smaller_sum_of_shortfalls():
+    # On "a" 5 and 6 both complete 11 of the best 12 laps (8.33 % short, their largest shortfall); on "b"
+    # 5 is 2 % slower than 6: the overall pick is 6, though 5 comes first.
+    table = _laps_table(
+        [
+            ("a", 5.0, 5.0, 11),
+            ("a", 6.0, 5.0, 11),
+            ("a", 7.0, 6.0, 12),
+            ("b", 5.0, 5.1, 12),
+            ("b", 6.0, 5.0, 12),
+            ("b", 7.0, 5.3, 12),
+        ]
+    ).set_index(["surface", "g"])
+    assert table.at[("a", 5.0), "shortfall_max_pct"] == table.at[("a", 6.0), "shortfall_max_pct"]
+    assert table.at[("a", 5.0), "shortfall_max_pct"] == pytest.approx(100.0 / 12.0)
+    assert table.at[("a", 5.0), "shortfall_max_overall_pct"] == table.at[("a", 6.0), "shortfall_max_overall_pct"]
+    assert set(table.index[table["recommended_overall"]].get_level_values("g")) == {6.0}
+
+
+def test_equal_designs_on_whole_laps_both_stay_on_the_front_and_the_first_is_picked():
+    table = _laps_table([("a", 5.0, 5.0, 11), ("a", 6.0, 5.0, 11), ("a", 7.0, 6.0, 12)])
+    assert table["non_dominated"].tolist() == [True, True, True]
+    assert table["recommended"].tolist() == [True, False, False]
+
+
+def test_the_pick_is_set_beside_the_papers_design_on_every_objective_and_condition():
+    table = decision.decide(decision.join(_summaries(ROWS), D), D)
+    cmp = decision.against_paper(table, D).set_index(["surface", "objective"])
+    assert list(cmp.columns) == ["best", "g = 6.5", "g = 6.5, short (%)", "paper, 8.0", "paper, 8.0, short (%)"]
+    assert len(cmp) == 6  # two surfaces, three objectives
+    dirt_time = cmp.loc[("dirt", "time (s)")]
+    assert (dirt_time["best"], dirt_time["g = 6.5"], dirt_time["paper, 8.0"]) == (5.0, 5.2, 5.3)
+    assert dirt_time["g = 6.5, short (%)"] == pytest.approx(4.0) and dirt_time["paper, 8.0, short (%)"] == 6.0
+    assert cmp.loc[("wet", "grade (deg)"), "g = 6.5, short (%)"] == 0.0
+
+
+def test_the_text_counts_the_objectives_on_which_the_pick_beats_the_papers_design():
+    table = decision.decide(decision.join(_summaries(ROWS), D), D)
+    text = "\n".join(decision.decision_text(table, D))
+    # time: 6.5 better on dirt (5.2 < 5.3), worse on wet (5.1 > 5.0); energy better on both; grade the same on both
+    assert (
+        "Against the paper's 8.0, g = 6.5 is, condition by condition, time (s): better in 1, worse in 1; "
+        "energy (Wh/km): better in 2, worse in 0; grade (deg): better in 0, worse in 0, the same in 2"
+    ) in text
+
+
 def test_the_front_table_keeps_the_front_and_the_papers_design():
     table = decision.decide(decision.join(_summaries(ROWS), D), D)
     front = decision.front_table(table, D)
@@ -227,9 +295,17 @@ rule: minimax_shortfall
 """
 
 
-def test_the_projects_gear_decision_reads_its_three_studies(project_conf):
+def test_the_projects_gear_decision_reads_its_five_studies(project_conf):
     d = read_decision(str(project_conf / "decision" / "gear.yaml"), _studies(project_conf))
-    assert d.studies == ["gear_acceleration", "gear_endurance", "gear_hill_climb"]
+    assert d.studies == [
+        "gear_acceleration",
+        "gear_endurance",
+        "gear_hill_climb",
+        "track_gear_lap",
+        "track_gear_endurance",
+    ]
+    assert [o.column for o in d.objectives][3:] == ["lap_time_s", "laps_completed"]
+    assert [o.direction for o in d.objectives][3:] == ["minimize", "maximize"]
     assert d.axes == ["surface", "motor.gear_ratio"] and d.paper == 8.0
 
 
@@ -311,4 +387,5 @@ def test_the_projects_gear_decision_names_columns_its_studies_summaries_will_hav
     from pipelines.planning.plan import Plan
 
     summaries = Plan.load(str(project_conf)).decision_summaries("gear")
-    assert summaries == [f"results/gear_{e}/summary.parquet" for e in ("acceleration", "endurance", "hill_climb")]
+    studies = ("gear_acceleration", "gear_endurance", "gear_hill_climb", "track_gear_lap", "track_gear_endurance")
+    assert summaries == [f"results/{s}/summary.parquet" for s in studies]
