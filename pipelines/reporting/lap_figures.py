@@ -8,8 +8,11 @@ A study of scenario ``lap`` asks for them beside its own figure (``extra_figures
 * ``lap_speed`` (:func:`speed_distance_figure`): speed against distance on the flying lap, the driven
   speed beside the profile the driver followed and the profile's grip limit, the course's height below;
 * ``lap_gg`` (:func:`gg_figure`): the flying lap's longitudinal against lateral acceleration (the g-g
-  diagram) inside the friction ellipse of the surface's peak, mu g in every direction (the Magic Formula's
-  D, the same along and across the tyre), and the one the profile planned with (cycle.grip_share of it).
+  diagram; the longitudinal the tyres' grip gives, drag and the grade's pull taken out) inside the
+  friction ellipse of the surface's peak, mu g in every direction (the Magic Formula's D, the same along
+  and across the tyre), and the one the profile planned with (cycle.grip_share of it). The full model's
+  tyres carry no lateral force, so where the driver brakes or drives into a turn later than the profile
+  planned the lap leaves the ellipse: each panel's title gives the share of its steps outside it.
 
 The laps a 4 h endurance run completes against a study's axis are that study's own figure
 (``figure_columns: [laps_completed, ...]``, rule ``study_report``).
@@ -44,18 +47,32 @@ def lap_distance_m(rows: pd.DataFrame, length_m: float) -> np.ndarray:
     return np.mod(rows["distance_km"].to_numpy() * 1000.0, length_m)
 
 
-def accelerations(rows: pd.DataFrame, tr) -> tuple[np.ndarray, np.ndarray]:
-    """(longitudinal, lateral) accelerations (m/s2) of the rows: dv/dt by central differences, and v^2 kappa
-    signed by the turn (left positive, the track's curvature)."""
+def accelerations(rows: pd.DataFrame, tr, c) -> tuple[np.ndarray, np.ndarray]:
+    """(longitudinal, lateral) accelerations (m/s2) the tyres' grip gives the rows of config c's run.
+
+    Longitudinal: dv/dt by central differences, plus the drag and the grade's pull over the mass
+    (model/vehicle.py), which act on the vehicle without using the grip (the rolling resistance is the
+    tyres' own loss, not grip: left out). Lateral: v^2 kappa, signed by the turn (left positive).
+    """
+    from model import vehicle
+
+    vp = vehicle.params(c.vehicle, c.surface, c.battery)
     t = rows["time_s"].to_numpy()
     v = rows["velocity_kmh"].to_numpy() / 3.6
-    sign = np.sign(np.interp(lap_distance_m(rows, tr.length_m), tr.distance_m, tr.curvature_per_m))
-    return np.gradient(v, t), sign * rows["lateral_accel_mps2"].to_numpy()
+    s = lap_distance_m(rows, tr.length_m)
+    grade = np.interp(s, tr.distance_m, tr.grade_rad)
+    road = np.array(
+        [vehicle.aero_force(float(u), vp) + vehicle.grade_force(float(g), vp) for u, g in zip(v, grade, strict=True)]
+    )
+    sign = np.sign(np.interp(s, tr.distance_m, tr.curvature_per_m))
+    return np.gradient(v, t) + road / vp.mass_kg, sign * rows["lateral_accel_mps2"].to_numpy()
 
 
-def lap_time_s(rows: pd.DataFrame) -> float:
-    t = rows["time_s"].to_numpy()
-    return float(t[-1] - t[0]) if len(t) else float("nan")
+def lap_time_s(ts: pd.DataFrame, length_m: float) -> float:
+    """The flying lap's time, as the run's summary has it (model.events.lap_figures)."""
+    from model.events import lap_figures
+
+    return float(lap_figures(ts, length_m)["lap_time_s"])
 
 
 def check_lap_runs(runs: dict[str, tuple[pd.DataFrame, Any]]) -> None:
@@ -77,8 +94,8 @@ def _tracks(runs: dict[str, tuple[pd.DataFrame, Any]]) -> dict[str, Any]:
     return {label: track.load(c.cycle.track) for label, (_, c) in runs.items()}
 
 
-def _panel_title(label: str, rows: pd.DataFrame) -> str:
-    return f"{label}: flying lap {lap_time_s(rows):.1f} s"
+def _panel_title(label: str, ts: pd.DataFrame, length_m: float) -> str:
+    return f"{label}: flying lap {lap_time_s(ts, length_m):.1f} s"
 
 
 def track_speed_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, path: str, render: Render) -> None:
@@ -93,10 +110,11 @@ def track_speed_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, pa
     norm = Normalize(vmin=float(np.floor(speeds.min())), vmax=float(np.ceil(speeds.max())))
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(
-            1, len(runs), figsize=(4.2 * len(runs) + 1.2, 4.6), layout="constrained", squeeze=False
+            1, len(runs), figsize=(3.3 * len(runs) + 1.4, 5.6), layout="constrained", squeeze=False
         )
         for ax, (label, rows) in zip(axes[0], laps.items(), strict=True):
             tr = tracks[label]
+            ts = runs[label][0]
             s = lap_distance_m(rows, tr.length_m)
             x, y = np.interp(s, tr.distance_m, tr.x_m), np.interp(s, tr.distance_m, tr.y_m)
             ax.plot(tr.x_m, tr.y_m, color="0.85", lw=7, zorder=0, label="course")
@@ -105,7 +123,7 @@ def track_speed_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, pa
             ax.set_aspect("equal")
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
-            ax.set_title(_panel_title(label, rows), fontsize=9)
+            ax.set_title(_panel_title(label, ts, tr.length_m), fontsize=9)
         axes[0][0].legend(loc="best", fontsize=7)
         fig.colorbar(dots, ax=list(axes[0]), label="driven speed on the flying lap (km/h)", shrink=0.85)
         fig.suptitle(f"{title}: the course coloured by speed", fontsize=10)
@@ -139,7 +157,7 @@ def speed_distance_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str,
             ax.plot(s, rows["speed_profile_kmh"], color="C1", lw=1.3, label="profile (the driver's target)")
             ax.plot(s, rows["velocity_kmh"], color="C0", lw=1.0, ls="--", label="driven (full model)")
             ax.set_ylabel("speed (km/h)")
-            ax.set_title(_panel_title(label, rows), fontsize=9)
+            ax.set_title(_panel_title(label, ts, tr.length_m), fontsize=9)
             top = max(top, float(rows["speed_limit_kmh"].max()), float(rows["velocity_kmh"].max()))
         for ax in axes[:-1]:
             ax.set_ylim(0.0, 1.1 * top)
@@ -163,14 +181,14 @@ def gg_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, path: str, 
     reach = max(c.surface.d * c.vehicle.gravity_m_s2 for _, c in runs.values())
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(
-            1, len(runs), figsize=(4.0 * len(runs), 4.6), layout="constrained", squeeze=False, sharey=True
+            1, len(runs), figsize=(4.0 * len(runs), 5.3), layout="constrained", squeeze=False, sharey=True
         )
         for ax, (label, (ts, c)) in zip(axes[0], runs.items(), strict=True):
             rows = flying(ts, tracks[label].length_m)
-            along, across = accelerations(rows, tracks[label])
+            along, across = accelerations(rows, tracks[label], c)
             mu, g = c.surface.d, c.vehicle.gravity_m_s2
             planned = mu * c.cycle.grip_share
-            used = float(np.max(np.hypot(along, across))) / (mu * g)
+            outside = float(np.mean(np.hypot(along, across) > mu * g)) if len(along) else float("nan")
             ax.plot(mu * g * np.cos(a), mu * g * np.sin(a), color="k", lw=1.0, label="friction ellipse, mu g")
             ax.plot(
                 planned * g * np.cos(a),
@@ -185,8 +203,8 @@ def gg_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, path: str, 
             ax.set_xlim(-1.1 * reach, 1.1 * reach)
             ax.set_ylim(-1.1 * reach, 1.1 * reach)
             ax.set_xlabel("lateral acceleration (m/s2, left positive)")
-            ax.set_title(f"{label}: mu = {mu:g}, peak {used:.3f} of mu g", fontsize=9)
-        axes[0][0].set_ylabel("longitudinal acceleration (m/s2)")
+            ax.set_title(f"{label}: mu = {mu:g}\n{100.0 * outside:.1f} % of the steps outside mu g", fontsize=9)
+        axes[0][0].set_ylabel("longitudinal acceleration, grip's share (m/s2)")
         handles, labels = axes[0][0].get_legend_handles_labels()
         fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8, markerscale=4)
         fig.suptitle(f"{title}: the g-g diagram", fontsize=10)
