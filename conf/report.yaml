@@ -90,6 +90,7 @@ tyre_figure:
 extra_figures:
   runs: "Speed and distance against time, a line per point; the dotted lines are the scenario's event distances, a dot where each run passes them."
   pack: "The pack against time, a line per point: the spread of its module SOCs (the dotted line is the 1 % that counts as balanced), the spread of its cell voltages and, with thermal cells (battery.thermal.model=lumped), the hottest cell's temperature."
+  soc_error: "The worst module's SOC error against time, Coulomb counting (solid) and the EKF (dashed) on the modules' measured current and voltage, a colour per point; log scale, an exact estimate not drawn."
   motor_map: "Each point's operating points (shaft speed, torque; one per written step) on the efficiency map of its motor and drive, motoring above zero torque and generating below, inside the envelope (black); the legend gives each run's realised motor-and-drive efficiency."
 
 # Figures a rule of their own draws for a study (from more than its points' timeseries), shown in

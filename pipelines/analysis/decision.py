@@ -299,11 +299,41 @@ def front_table(table: pd.DataFrame, d: Decision) -> pd.DataFrame:
 # the figure
 
 
+def frame_limits(core: np.ndarray, others: np.ndarray, widen: float = 1.0, pad: float = 0.08) -> tuple[float, float]:
+    """An axis's limits that frame `core` (the front, the pick, the paper's design): their extent, widened
+    to take in `others` (dominated designs) by at most `widen` times the core's span on each side, padded.
+
+    A design far off the front no longer squeezes the front into a corner: it is left beyond the frame.
+    A flat core (every design of the front alike) gets a window of 5 % of its magnitude.
+    """
+    core = core[np.isfinite(core)]
+    others = others[np.isfinite(others)]
+    if not len(core):
+        core = others if len(others) else np.array([0.0])
+    lo, hi = float(core.min()), float(core.max())
+    span = hi - lo
+    if span <= 1e-9 * max(abs(lo), abs(hi), 1.0):
+        span = 0.05 * max(abs(lo), abs(hi), 1.0)
+        lo, hi = lo - span / 2, hi + span / 2
+    if len(others):
+        lo = max(min(lo, float(others.min())), lo - widen * span)
+        hi = min(max(hi, float(others.max())), hi + widen * span)
+    width = hi - lo
+    return lo - pad * width, hi + pad * width
+
+
 def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None:
-    """Each objective after the first against the first, a column of panels per condition, the front marked."""
+    """Each objective after the first against the first, a column of panels per condition, the front marked.
+
+    Any number of objectives: a row of panels per objective after the first. Each panel frames the front
+    (:func:`frame_limits`; designs beyond the frame are counted in its corner), every design is labelled
+    with its value where the label collides with nothing (pipelines/reporting/labels.py): the front's
+    always, in its colour, the dominated designs' lighter where there is room.
+    """
     import matplotlib.pyplot as plt
 
     from pipelines.reporting.figures import OURS_COLOR, PAPER_COLOR, STYLE, save
+    from pipelines.reporting.labels import annotate_points
     from pipelines.studies.study import format_value
 
     first, others = d.objectives[0], d.objectives[1:]
@@ -320,6 +350,7 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
             squeeze=False,
             layout="constrained",
         )
+        panels = []
         for col, (_, g) in enumerate(groups):
             front = g[g["non_dominated"]].sort_values(first.column, kind="stable")
             off = g[~g["non_dominated"]]
@@ -327,17 +358,9 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
             paper = g[g[d.design] == d.paper] if d.paper is not None else g.iloc[0:0]
             for row, o in enumerate(others):
                 ax = grid[row, col]
+                # a front in more than two objectives is no curve in a pair of them: points, not a line
                 ax.plot(off[first.column], off[o.column], "o", color="0.7", ms=4, ls="none", label="dominated")
-                ax.plot(front[first.column], front[o.column], "o-", color=OURS_COLOR, ms=5, label="non-dominated")
-                for _, r in front.iterrows():
-                    ax.annotate(
-                        format_value(_item(r[d.design])),
-                        (r[first.column], r[o.column]),
-                        xytext=(3, 3),
-                        textcoords="offset points",
-                        fontsize=6.5,
-                        color=OURS_COLOR,
-                    )
+                ax.plot(front[first.column], front[o.column], "o", color=OURS_COLOR, ms=5, label="non-dominated")
                 ax.plot(
                     pick[first.column],
                     pick[o.column],
@@ -358,16 +381,49 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
                         ls="none",
                         label=f"paper, {d.design} = {format_value(d.paper)}",
                     )
+                core = pd.concat([front, pick, paper])
+                xlim = frame_limits(core[first.column].to_numpy(float), off[first.column].to_numpy(float))
+                ylim = frame_limits(core[o.column].to_numpy(float), off[o.column].to_numpy(float))
+                ax.set_xlim(*xlim)
+                ax.set_ylim(*ylim)
+                x, y = g[first.column].to_numpy(float), g[o.column].to_numpy(float)
+                beyond = int((~((x >= xlim[0]) & (x <= xlim[1]) & (y >= ylim[0]) & (y <= ylim[1]))).sum())
+                if beyond:
+                    ax.text(
+                        0.99,
+                        0.99,
+                        f"{beyond} dominated beyond the frame",
+                        transform=ax.transAxes,
+                        ha="right",
+                        va="top",
+                        fontsize=6.5,
+                        color="0.45",
+                    )
                 ax.set_xlabel(axis_label(first))
                 ax.set_ylabel(axis_label(o))
                 if row == 0:
                     ax.set_title(_condition(d, g.iloc[0]))
+                panels.append((ax, front, off, o))
         handles: dict[str, Any] = {}
         for ax in grid.flat:
             for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
                 handles.setdefault(label, h)
         fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=4, fontsize=8)
         fig.suptitle(f"{d.description}: the Pareto front per condition (labels: {d.design})", fontsize=10)
+        fig.canvas.draw()  # the layout first: the labels are placed in the panels' final pixels
+        for ax, front, off, o in panels:
+            inside = off[off[first.column].between(*ax.get_xlim()) & off[o.column].between(*ax.get_ylim())]
+            rows = pd.concat([front, inside])
+            annotate_points(
+                ax,
+                rows[first.column].to_numpy(float),
+                rows[o.column].to_numpy(float),
+                [format_value(_item(v)) for v in rows[d.design]],
+                required=[True] * len(front) + [False] * len(inside),
+                colors=[OURS_COLOR] * len(front) + ["0.5"] * len(inside),
+                fontsize=6.5,
+                markers=np.column_stack([rows[first.column].to_numpy(float), rows[o.column].to_numpy(float)]),
+            )
         save(fig, path, render)
 
 
@@ -404,6 +460,7 @@ __all__ = [
     "decision_figure",
     "decision_text",
     "dominators",
+    "frame_limits",
     "front_table",
     "join",
     "non_dominated",

@@ -16,7 +16,10 @@
     |tau omega| generating, inside the torque envelope;
   - ``pack`` (:func:`pack_figure`): the spread of the module SOCs and of
     the cell voltages against time, and the hottest cell with thermal cells
-    (the balancing and thermal studies of issue 13).
+    (the balancing and thermal studies of issue 13);
+  - ``soc_error`` (:func:`soc_error_figure`): the worst module's SOC error
+    against time, Coulomb counting and the EKF, a colour per point (a scenario
+    with the estimator on).
 
 Every figure goes through pipelines.reporting.figures.save: deterministic bytes, and
 its plotted lines in ``figures/data/<name>.csv``.
@@ -254,6 +257,44 @@ def pack_figure(runs: dict[str, pd.DataFrame], title: str, path: str, render: Re
 
 
 # --------------------------------------------------------------------------
+# SOC estimation against time
+
+
+def soc_error_figure(runs: dict[str, pd.DataFrame], title: str, path: str, render: Render) -> None:
+    """The worst module's |SOC error| against time, Coulomb counting (solid) and the EKF (dashed), a colour per run.
+
+    A log axis: the two estimators' errors differ by orders of magnitude; an exact estimate (0) is not drawn.
+    """
+    import matplotlib.pyplot as plt
+
+    from pipelines.reporting.soc_estimation import NAMES, worst_error
+
+    missing = [label for label, ts in runs.items() if not any(c.endswith("_soc_cc") for c in ts.columns)]
+    if missing:
+        raise ValueError(
+            f"point {missing[0]}: its timeseries has no estimator columns (module_<m>_soc_cc); a soc_error figure "
+            "needs a scenario with the estimator on (battery.estimator), e.g. soc_estimation_4h"
+        )
+    t_end = max(ts["time_s"].iloc[-1] for ts in runs.values())
+    scale, unit = (3600.0, "h") if t_end > 7200.0 else (1.0, "s")
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(8.0, 4.2), layout="constrained")
+        for k, (label, ts) in enumerate(runs.items()):
+            for name, style in (("cc", "-"), ("ekf", "--")):
+                t, err = worst_error(ts, name)
+                shown = np.where(err > 0, err, np.nan)
+                ax.plot(t / scale, shown, style, color=f"C{k % 10}", label=f"{NAMES[name]}, {label}")
+        ax.set_yscale("log")
+        ax.set_xlabel(f"time ({unit})")
+        ax.set_ylabel("|SOC error|, worst module (-)")
+        ax.set_xlim(0.0, t_end / scale)
+        handles, labels = ax.get_legend_handles_labels()
+        fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=8)
+        fig.suptitle(f"{title}: the SOC error against time", fontsize=10)
+        save(fig, path, render)
+
+
+# --------------------------------------------------------------------------
 # operating points on the motor map
 
 
@@ -348,7 +389,7 @@ def run_study_extra_figure(
     description: str,
     figure_path: str,
 ) -> None:
-    """Rule study_extra_figure: a study's `runs`, `motor_map` or `pack` figure from its points' timeseries.
+    """Rule study_extra_figure: a study's `runs`, `motor_map`, `pack` or `soc_error` figure from its points' timeseries.
 
     timeseries_paths: results/<study>/<point>/timeseries.parquet of each of `points`, in that order;
     axes: the study's axes, whose values label each run."""
@@ -379,7 +420,10 @@ def run_study_extra_figure(
     if kind == "pack":
         pack_figure(runs, description, figure_path, render)
         return
-    raise ValueError(f"{kind!r}: not a figure a study may ask for; expected runs, motor_map or pack")
+    if kind == "soc_error":
+        soc_error_figure(runs, description, figure_path, render)
+        return
+    raise ValueError(f"{kind!r}: not a figure a study may ask for; expected runs, motor_map, pack or soc_error")
 
 
 __all__ = [
@@ -393,6 +437,7 @@ __all__ = [
     "run_tyre_curves",
     "runs_figure",
     "same_motor",
+    "soc_error_figure",
     "static_driven_load_n",
     "tyre_curve",
     "tyre_curves",

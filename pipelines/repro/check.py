@@ -49,6 +49,7 @@ from model.schema import load_yaml, plain
 from pipelines.core import provenance
 from pipelines.core.names import NAME as STUDY_NAME
 from pipelines.core.paths import ROOT, figure_data_path
+from pipelines.repro import ignore
 from pipelines.schemas.settings import ReproSettings
 
 MANIFEST = "manifest.json"
@@ -762,6 +763,9 @@ def accept(
         except BaseException:
             write_text(before, repro_yaml)
             raise
+        gitignore = os.path.join(os.path.dirname(settings.baseline), ".gitignore")
+        if os.path.exists(gitignore):  # a checkout: the new baseline's files tracked, a user's own ignored
+            ignore.write(gitignore, studies, os.path.basename(settings.baseline))
     else:
         new_dir = build(settings, cores, quiet) if rebuild else last_build(settings)
     studies = list(settings.studies) if settings.studies is not None else None
@@ -825,7 +829,7 @@ def main(argv: list[str] | None = None) -> int:
             print(
                 f"accepted: {len(manifest['files'])} files of {settings.baseline} and its {MANIFEST}, covering "
                 f"the studies {', '.join(manifest['studies'])}; commit them"
-                + (f" and {os.path.join(args.conf, 'repro.yaml')}" if args.add or args.remove else "")
+                + (f", {os.path.join(args.conf, 'repro.yaml')} and .gitignore" if args.add or args.remove else "")
             )
             return 0
         result = check(settings, args.cores, rebuild=not args.no_rebuild)

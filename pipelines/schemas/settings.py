@@ -155,7 +155,7 @@ class ReportSettings:
     render: RenderSettings = required("how figures are written")
     tyre_figure: TyreFigure = required("the tyre force against slip on every surface of conf/surface/")
     extra_figures: dict[str, str] = required(
-        "the caption of each figure a study file may ask for (extra_figures: runs, motor_map, pack)"
+        "the caption of each figure a study file may ask for (extra_figures: runs, motor_map, pack, soc_error)"
     )
     sensitivity: SensitivitySettings = required("when a sensitivity study's indices count as resolved")
     rule_figures: dict[str, dict[str, str]] = schema_field(

@@ -48,7 +48,7 @@ OUTPUTS = ("summary", "timeseries", "cells")
 # Figures a study may ask for beside its own, drawn from its points' timeseries (pipelines/reporting/event_figures.py):
 # the runs against time, the operating points on the motor's efficiency map, and the pack's spreads
 # (module SOC, cell voltage) and hottest cell against time.
-EXTRA_FIGURES = ("runs", "motor_map", "pack")
+EXTRA_FIGURES = ("runs", "motor_map", "pack", "soc_error")
 MORRIS_LEVELS = 4  # SALib's default: levels of the Morris grid
 
 
@@ -82,7 +82,8 @@ class StudyFile:
         None, "summary columns its table lists after the axes (default: conf/report.yaml's study_table.columns)"
     )
     extra_figures: list[str] = schema_field(
-        [], "figures of its points' timeseries beside its own: runs, motor_map, pack (needs outputs: timeseries)"
+        [],
+        "figures of its points' timeseries beside its own: runs, motor_map, pack, soc_error (outputs: timeseries)",
     )
     resources: JobResources = schema_field(JobResources, "runtime_min, mem_mb: the batch jobs' request on a cluster")
 

@@ -125,6 +125,8 @@ def read_study(path: str, conf_dir: str) -> Study:
         points = expand(axes, spec.mode, path)
     check_names(name, path, points)
     figure_columns = _columns(path, "figure_columns", spec.figure_columns)
+    if figure_columns is None and sampled.design is not None and sampled.design.outputs:
+        figure_columns = tuple(sampled.design.outputs)  # a sensitivity study draws what it asked about
     table_columns = _columns(path, "table_columns", spec.table_columns)
     extra_figures = _extra_figures(path, list(spec.extra_figures), spec.outputs)
     return Study(

@@ -190,6 +190,80 @@ def test_the_decision_writes_its_table_and_a_byte_identical_figure_with_its_data
     assert data["panel"].nunique() == 4  # two objectives against the first, two conditions
 
 
+def test_the_frame_of_a_panel_leaves_a_design_far_off_the_front_beyond_it():
+    front = np.array([5.0, 5.1, 5.2])
+    lo, hi = decision.frame_limits(front, np.array([5.15, 9.0]))
+    assert lo < 5.0 and hi > 5.2  # the front inside, with a margin
+    assert hi < 5.5  # not stretched to 9.0: at most the front's span again on each side, padded
+
+
+def test_the_frame_of_a_panel_takes_in_dominated_designs_close_to_the_front():
+    lo, hi = decision.frame_limits(np.array([5.0, 5.2]), np.array([5.3]))
+    assert lo < 5.0 and hi > 5.3
+
+
+def test_a_flat_front_gets_a_window_of_its_magnitude_not_a_point():
+    lo, hi = decision.frame_limits(np.array([15.17, 15.17]), np.array([]))
+    assert lo < 15.17 < hi and hi - lo == pytest.approx((1 + 2 * 0.08) * 0.05 * 15.17)
+
+
+def _five_objectives():
+    """D with two more objectives (lap time, laps in 4 h), as conf/decision/gear.yaml may have."""
+    d = Decision(
+        **{
+            **{k: getattr(D, k) for k in ("name", "path", "description", "design", "per", "rule", "paper")},
+            "objectives": (
+                *D.objectives,
+                Objective("lap", "lap_s", "minimize", "lap time (s)"),
+                Objective("laps", "laps", "maximize", "laps in 4 h"),
+            ),
+        }
+    )
+    summaries = _summaries(ROWS)
+    keys = ["point", "g", "surface"]
+    base = summaries["acc"][keys].copy()
+    summaries["lap"] = base.assign(lap_s=[100.0 + 3 * k for k in range(len(base))])
+    summaries["laps"] = base.assign(laps=[140 - 2 * k for k in range(len(base))])
+    return d, summaries
+
+
+def test_the_decision_figure_draws_a_row_of_panels_per_objective_after_the_first(tmp_path):
+    d, summaries = _five_objectives()
+    table = decision.decide(decision.join(summaries, d), d)
+    decision.decision_figure(table, d, str(tmp_path / "d.png"), _render())
+    data = pd.read_csv(tmp_path / "data" / "d.csv")
+    assert data["panel"].nunique() == 4 * 2  # four objectives against the first, two conditions
+
+
+def test_every_design_of_the_front_is_labelled_and_no_two_labels_overlap(tmp_path, monkeypatch):
+    import matplotlib.pyplot as plt
+
+    from pipelines.reporting import figures
+
+    d, summaries = _five_objectives()
+    table = decision.decide(decision.join(summaries, d), d)
+    drawn = {}
+    monkeypatch.setattr(figures, "save", lambda fig, path, render: drawn.setdefault("fig", fig))
+    decision.decision_figure(table, d, str(tmp_path / "d.png"), _render())
+    fig = drawn["fig"]
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        labels = [t for t in ax.texts if t.get_text() in {"5.0", "6.5", "8.0"}]
+        boxes = [t.get_window_extent(renderer) for t in labels]
+        assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1 :])
+        assert len(labels) >= 1
+    n_front = int(table["non_dominated"].sum())
+    front_labels = [t for ax in fig.axes for t in ax.texts if t.get_color() == figures.OURS_COLOR]
+    assert len(front_labels) == n_front * 4  # each design of the front, in each of the four panels of its condition
+    plt.close(fig)
+
+
+def _render():
+    from pipelines.reporting.figures import Render
+
+    return Render("x", 0, 1000)
+
+
 def test_a_decisions_params_give_back_the_same_decision():
     assert Decision.from_params(D.as_params()) == D
 

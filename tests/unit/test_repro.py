@@ -577,3 +577,58 @@ def test_clean_deletes_a_decisions_report_files_and_log(tmp_path):
         (work / rel).write_text("x")
     deleted = clean.clean("mine", str(work), str(conf))
     assert len(deleted) == 5 and (work / "report/tables/decision_mine2.md").exists()
+
+
+# ---- ignore rules for the report files of studies outside the baseline
+
+
+def _git_ignores(paths: list[str]) -> set[str]:
+    """Those of `paths` (relative to the project) that git's ignore rules cover, tracked or not."""
+    import subprocess
+
+    if shutil.which("git") is None or not os.path.exists(os.path.join(ROOT, ".git")):
+        pytest.skip("not a git checkout")
+    done = subprocess.run(
+        ["git", "check-ignore", "--no-index", *paths], cwd=ROOT, capture_output=True, text=True, check=False
+    )
+    assert done.returncode in (0, 1), done.stderr
+    return set(done.stdout.split())
+
+
+def test_the_gitignore_block_is_the_one_conf_repro_yaml_gives():
+    from pipelines.repro import ignore
+
+    lines = pathlib.Path(ROOT, ".gitignore").read_text().splitlines()
+    block = lines[lines.index(ignore.BEGIN) : lines.index(ignore.END) + 1]
+    assert block == ignore.rules(repro.read_baseline_studies(os.path.join(ROOT, "conf")))
+
+
+def test_a_new_studys_report_files_are_ignored_by_git():
+    new = [
+        "report/figures/study_my_new_study.png",
+        "report/figures/study_my_new_study.runs.png",
+        "report/figures/data/study_my_new_study.csv",
+        "report/tables/study_my_new_study.md",
+        "report/tables/sensitivity_my_new_study.csv",
+        "report/figures/decision_my_new_study.png",
+        "report/figures/study_reference_mine.png",  # a name that starts as a baseline study's
+    ]
+    assert _git_ignores(new) == set(new)
+
+
+def test_the_baselines_report_files_are_not_ignored_by_git():
+    with open(os.path.join(ROOT, "report", "manifest.json")) as fh:
+        baseline = json.load(fh)["files"]
+    assert _git_ignores([f"report/{f}" for f in baseline]) == set()
+
+
+def test_the_ignore_block_is_rewritten_in_place_keeping_the_rest_of_gitignore(tmp_path):
+    from pipelines.repro import ignore
+
+    path = tmp_path / ".gitignore"
+    path.write_text("/results/*\n")
+    ignore.write(str(path), ["reference"])
+    ignore.write(str(path), ["reference", "mine"])
+    lines = path.read_text().splitlines()
+    assert lines[0] == "/results/*" and lines.count(ignore.BEGIN) == 1
+    assert "!/report/**/study_mine.*" in lines

@@ -452,6 +452,16 @@ def test_a_study_may_name_its_figure_and_table_columns_and_extra_figures(conf):
     assert study.extra_figures == ("runs",)
 
 
+def test_a_sensitivity_study_draws_its_own_outputs_unless_it_names_figure_columns(conf):
+    block = "sensitivity: {method: sobol, n: 8, seed: 1, outputs: [energy_kwh, top_speed_kmh]}\n"
+    bounds = "bounds:\n  vehicle.mass_kg: [240, 300]\n  motor.gear_ratio: [6, 10]\n"
+    write_study(conf, "sens", block + bounds)
+    write_study(conf, "sens_named", block + bounds + "figure_columns: [distance_km]\n")
+    studies = load(conf)[0]
+    assert studies["sens"].figure_columns == ("energy_kwh", "top_speed_kmh")
+    assert studies["sens_named"].figure_columns == ("distance_km",)
+
+
 @pytest.mark.parametrize("name", ["runs", "logs", "validation", "batches"])
 def test_a_study_named_for_a_results_folder_of_another_kind_is_refused(conf, name):
     write_study(conf, name, "axes:\n  vehicle.mass_kg: 250\n")
