@@ -549,7 +549,7 @@ def draw_study_figure(
         ax.set_xlabel(layout.x or "")
         if ticks is not None:
             _axis_ticks(ax, "x", ticks)
-        elif len(set(xs)) <= 12:
+        elif mode in ("product", "zip") and len(set(xs)) <= 12:  # a grid's values; a sample's are not round
             ax.set_xticks(sorted(set(xs)), [format_value(v) for v in sorted(set(df[layout.x]))])
     _figure_legend(fig, used)
     fig.suptitle(title, fontsize=11)

@@ -484,3 +484,20 @@ def test_a_categorical_axis_is_drawn_as_points_not_joined_by_lines():
     (line,) = panels(fig)[0].get_lines()
     assert line.get_linestyle() == "None" and line.get_marker() == "o"
     assert [t.get_text() for t in panels(fig)[0].get_xticklabels()] == ["dry_dirt", "ice", "wet_asphalt"]
+
+
+@pytest.mark.parametrize("n", [8, 64])
+def test_a_sampled_axis_gets_round_ticks_not_one_per_sampled_value(n):
+    rng = np.random.default_rng(1)
+    df = pd.DataFrame({"vehicle.mass_kg": 240.0 + 60.0 * rng.random(n)})
+    df["energy_kwh"] = 0.1 + 0.0002 * df["vehicle.mass_kg"]
+    fig = draw(df, ["vehicle.mass_kg"], ["energy_kwh"], mode="lhs")
+    ticks = panels(fig)[0].get_xticks()
+    assert len(ticks) <= 10  # the locator's, with one either side of the view
+    assert all(float(t) == round(float(t)) for t in ticks)  # 240, 250, ...: the locator's, not 243.17
+
+
+def test_a_grid_axis_of_few_values_gets_a_tick_per_value():
+    df = pd.DataFrame({"motor.gear_ratio": [6.0, 7.5, 9.0], "energy_kwh": [0.07, 0.05, 0.06]})
+    fig = draw(df, ["motor.gear_ratio"], ["energy_kwh"])
+    assert [t.get_text() for t in panels(fig)[0].get_xticklabels()] == ["6.0", "7.5", "9.0"]

@@ -86,3 +86,23 @@ def test_a_summary_without_the_estimators_columns_is_refused_naming_the_file_and
     with pytest.raises(soc_estimation.EstimationFigureError) as err:
         soc_estimation.run(str(path), [], os.path.join(ROOT, "conf", "report.yaml"), str(tmp_path / "soc.png"))
     assert f"{path}: no column soc_error_rms_ekf" in str(err.value)
+
+
+def test_a_studys_soc_error_figure_draws_each_estimator_of_each_point_against_time(tmp_path):
+    from pipelines.reporting import event_figures
+
+    runs = {"battery.estimator.soc_initial=1.0": trace(1.0), "battery.estimator.soc_initial=0.8": trace(0.8)}
+    event_figures.soc_error_figure(runs, "trace", str(tmp_path / "e.png"), RENDER)
+    data = pd.read_csv(tmp_path / "data" / "e.csv")
+    assert set(data["series"]) == {f"{e}, {label}" for e in ("Coulomb counting", "EKF") for label in runs}
+    ekf = data[data["series"] == "EKF, battery.estimator.soc_initial=1.0"]
+    assert ekf["x"].to_numpy() == pytest.approx(np.arange(0, 500, 20))  # seconds: a run shorter than 2 h
+    assert ekf["y"].to_numpy() == pytest.approx(2e-4)
+
+
+def test_a_soc_error_figure_of_runs_without_the_estimator_is_refused_naming_the_point(tmp_path):
+    from pipelines.reporting import event_figures
+
+    bare = trace(1.0).drop(columns=[c for c in trace(1.0).columns if c.endswith(("_cc", "_ekf"))])
+    with pytest.raises(ValueError, match="point surface=dry_dirt: its timeseries has no estimator columns"):
+        event_figures.soc_error_figure({"surface=dry_dirt": bare}, "t", str(tmp_path / "e.png"), RENDER)
