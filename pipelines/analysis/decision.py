@@ -388,22 +388,18 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
                 ax.set_ylim(*ylim)
                 x, y = g[first.column].to_numpy(float), g[o.column].to_numpy(float)
                 beyond = int((~((x >= xlim[0]) & (x <= xlim[1]) & (y >= ylim[0]) & (y <= ylim[1]))).sum())
-                if beyond:
-                    ax.text(
-                        0.99,
-                        0.99,
-                        f"{beyond} dominated beyond the frame",
-                        transform=ax.transAxes,
-                        ha="right",
-                        va="top",
-                        fontsize=6.5,
-                        color="0.45",
-                    )
+                note = f"{beyond} dominated beyond the frame"
+                kw = {"transform": ax.transAxes, "ha": "right", "va": "top", "fontsize": 6.5, "color": "0.45"}
+                notes = [ax.text(0.99, 0.99, note, **kw)] if beyond else []
                 ax.set_xlabel(axis_label(first))
                 ax.set_ylabel(axis_label(o))
                 if row == 0:
                     ax.set_title(_condition(d, g.iloc[0]))
-                panels.append((ax, front, off, o))
+                # every marker the labels keep clear of, with its size in points
+                marks = [(r[first.column], r[o.column], 5) for _, r in g.iterrows()]
+                marks += [(r[first.column], r[o.column], 11) for _, r in pick.iterrows()]
+                marks += [(r[first.column], r[o.column], 9) for _, r in paper.iterrows()]
+                panels.append((ax, front, off, o, marks, notes))
         handles: dict[str, Any] = {}
         for ax in grid.flat:
             for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
@@ -411,7 +407,7 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
         fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=4, fontsize=8)
         fig.suptitle(f"{d.description}: the Pareto front per condition (labels: {d.design})", fontsize=10)
         fig.canvas.draw()  # the layout first: the labels are placed in the panels' final pixels
-        for ax, front, off, o in panels:
+        for ax, front, off, o, marks, notes in panels:
             inside = off[off[first.column].between(*ax.get_xlim()) & off[o.column].between(*ax.get_ylim())]
             rows = pd.concat([front, inside])
             annotate_points(
@@ -422,7 +418,8 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
                 required=[True] * len(front) + [False] * len(inside),
                 colors=[OURS_COLOR] * len(front) + ["0.5"] * len(inside),
                 fontsize=6.5,
-                markers=np.column_stack([rows[first.column].to_numpy(float), rows[o.column].to_numpy(float)]),
+                markers=marks,
+                avoid=notes,
             )
         save(fig, path, render)
 

@@ -49,16 +49,21 @@ def place_labels(
     marker_radius: float = 4.0,
     gap: float = 4.0,
     required: Sequence[bool] | None = None,
+    obstacles: Sequence[Box] = (),
 ) -> list[Box | None]:
     """A box per label (in the order given, which is the priority), or None where a label has no free place.
 
-    anchors: each label's point; sizes: each label's (width, height); markers: every drawn point (a square of
-    `marker_radius` around each is kept clear); frame: the panel. A label marked `required` is never dropped:
-    with no free place it goes where it overlaps fewest others.
+    anchors: each label's point; sizes: each label's (width, height); markers: every drawn point, (x, y) or
+    (x, y, its radius) (a square of that radius, else `marker_radius`, around each is kept clear); frame: the
+    panel; obstacles: other boxes to keep clear (a note's). A label marked `required` is never dropped: with no
+    free place it goes where it overlaps fewest others.
     """
     required = list(required) if required is not None else [True] * len(anchors)
-    r = marker_radius
-    blocked = [Box(mx - r, my - r, mx + r, my + r) for mx, my in markers]
+    blocked = []
+    for m in markers:
+        mx, my, r = (*m, marker_radius) if len(m) == 2 else m
+        blocked.append(Box(mx - r, my - r, mx + r, my + r))
+    blocked += list(obstacles)
     placed: list[Box] = []
     out: list[Box | None] = []
     for (x, y), (w, h), must in zip(anchors, sizes, required, strict=True):
@@ -73,11 +78,13 @@ def place_labels(
     return out
 
 
-def annotate_points(ax, xs, ys, texts, required, colors, fontsize: float, markers) -> int:
+def annotate_points(ax, xs, ys, texts, required, colors, fontsize: float, markers, avoid=()) -> int:
     """Write each text beside its point (data coordinates) where place_labels puts it; the number left out.
 
-    Call after the panel's limits are set and the figure laid out (``fig.canvas.draw()``): the search runs in
-    display pixels. The labels take no part in the layout, so writing them moves no panel.
+    markers: (x, y, size in points) of every drawn marker, in data coordinates; avoid: other artists of the
+    panel (a note in its corner) the labels keep clear of. Call after the panel's limits are set and the
+    figure laid out (``fig.canvas.draw()``): the search runs in display pixels. The labels take no part in
+    the layout, so writing them moves no panel.
     """
     from matplotlib.font_manager import FontProperties
 
@@ -90,12 +97,14 @@ def annotate_points(ax, xs, ys, texts, required, colors, fontsize: float, marker
     for t in texts:
         w, h, _ = renderer.get_text_width_height_descent(t, prop, ismath=False)
         sizes.append((w + 2.0, h + 2.0))
-    marks = [tuple(p) for p in to_px(np.asarray(markers, dtype=float).reshape(-1, 2))]
+    px_per_pt = fig.dpi / 72.0
+    markers = np.asarray(markers, dtype=float).reshape(-1, 3)
+    marks = [(*to_px(m[:2]), m[2] * px_per_pt / 2) for m in markers]
+    notes = [Box(e.x0, e.y0, e.x1, e.y1) for e in (a.get_window_extent(renderer) for a in avoid)]
     bb = ax.get_window_extent(renderer)
     frame = Box(bb.x0, bb.y0, bb.x1, bb.y1)
-    px_per_pt = fig.dpi / 72.0
     left_out = 0
-    boxes = place_labels(anchors, sizes, marks, frame, gap=LEADER_GAP, required=required)
+    boxes = place_labels(anchors, sizes, marks, frame, gap=LEADER_GAP, required=required, obstacles=notes)
     for (x, y), data_xy, box, text, color in zip(anchors, zip(xs, ys, strict=True), boxes, texts, colors, strict=True):
         if box is None:
             left_out += 1
