@@ -47,9 +47,10 @@ METHODS = ("sobol", "morris")
 OUTPUTS = ("summary", "timeseries", "cells")
 # Figures a study may ask for beside its own, drawn from its points' timeseries (pipelines/reporting/event_figures.py):
 # the runs against time, the operating points on the motor's efficiency map, the pack's spreads
-# (module SOC, cell voltage) and hottest cell against time, and a lap's course coloured by speed, its speed
-# against distance and its g-g diagram (pipelines/reporting/lap_figures.py).
-EXTRA_FIGURES = ("runs", "motor_map", "pack", "lap_track", "lap_speed", "lap_gg")
+# (module SOC, cell voltage) and hottest cell against time, the worst module's SOC error against time, and a
+# lap's course coloured by speed, its speed against distance and its g-g diagram
+# (pipelines/reporting/lap_figures.py).
+EXTRA_FIGURES = ("runs", "motor_map", "pack", "soc_error", "lap_track", "lap_speed", "lap_gg")
 MORRIS_LEVELS = 4  # SALib's default: levels of the Morris grid
 
 
@@ -84,8 +85,8 @@ class StudyFile:
     )
     extra_figures: list[str] = schema_field(
         [],
-        "figures of its points' timeseries beside its own: runs, motor_map, pack, lap_track, lap_speed, lap_gg "
-        "(needs outputs: timeseries)",
+        "figures of its points' timeseries beside its own: runs, motor_map, pack, soc_error, lap_track, lap_speed, "
+        "lap_gg (needs outputs: timeseries)",
     )
     resources: JobResources = schema_field(JobResources, "runtime_min, mem_mb: the batch jobs' request on a cluster")
 
