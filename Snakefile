@@ -51,6 +51,7 @@ from model.io import remove_stale_temporaries  # noqa: E402
 from model.schema import ConfigError  # noqa: E402
 from pipelines.core.paths import conf_dir  # noqa: E402
 from pipelines.planning.batches import batch_path  # noqa: E402
+from pipelines.planning.cache import PlanCache  # noqa: E402
 from pipelines.planning.plan import (
     PAPER_TABLES,
     SCOPE_FIGURES,
@@ -72,8 +73,12 @@ CONF = conf_dir(config)
 # (pipelines/planning/plan.py), and a bad one stops the run there, before any job starts.
 # conf/published.yaml, report.yaml, repro.yaml and sweep.yaml are checked here too, by their
 # schemas (pipelines/schemas/settings.py): a typo stops the run naming the file, the key and the value.
+# The last call's reads of conf/ and plan of each study, reused while the files they were made from are
+# unchanged: a call that changes nothing composes nothing (.cache/ebaja-plan/, pipelines/planning/cache.py).
+# The main process's only: a job's own Snakemake reads the plan handed to it (Handoff, below).
+CACHE = PlanCache(CONF) if workflow.is_main_process else None
 try:
-    PLAN = Plan.load(CONF, validate=workflow.is_main_process)
+    PLAN = Plan.load(CONF, validate=workflow.is_main_process, cache=CACHE)
 except StudyError as exc:
     sys.exit(f"Study error: {exc}")
 except ConfigError as exc:
@@ -115,7 +120,9 @@ RULE_RESOURCES = PLAN.rule_resources()
 # (Snakemake also reruns a job whose script file is newer than its outputs, its own check for
 # script:; git rewrites a file only when its content changes, so that adds no rerun the digest would not.)
 CODE = {
-    os.path.splitext(name)[0]: code_digest(os.path.join(ROOT, "pipelines", "scripts", name))
+    os.path.splitext(name)[0]: (CACHE.code_digest if CACHE else code_digest)(
+        os.path.join(ROOT, "pipelines", "scripts", name)
+    )
     for name in sorted(os.listdir(os.path.join(ROOT, "pipelines", "scripts")))
     if name.endswith(".py")
 }

@@ -25,6 +25,8 @@ import sys
 
 from pipelines.core.names import NAME, name_problem
 from pipelines.core.paths import ROOT
+from pipelines.planning.cache import FOLDER as CACHE_FOLDER
+from pipelines.planning.cache import SUFFIX as CACHE_SUFFIX
 from pipelines.repro.check import read_baseline_studies
 
 # What names a report file of a study or a decision: report/{tables,figures,figures/data}/<prefix><name>.*
@@ -59,6 +61,8 @@ def study_outputs(study: str, workdir: str = ".") -> list[str]:
             candidates.append(f"results/logs/{rule}/{study}")
             pattern = os.path.join(glob.escape(os.path.join(logs, rule)), f"{glob.escape(study)}.*log")
             candidates += sorted(os.path.relpath(p, workdir) for p in glob.glob(pattern))
+    # its plan and its file's reading kept for the next call (pipelines/planning/cache.py)
+    candidates += [os.path.join(CACHE_FOLDER, kind, f"{study}{CACHE_SUFFIX}") for kind in ("plan", "study")]
     return [c for c in dict.fromkeys(candidates) if os.path.lexists(os.path.join(workdir, c))]
 
 

@@ -31,9 +31,19 @@ from typing import Any
 from model.schema import ConfigError, plain, read_yaml
 from pipelines.core.paths import TYRE_FIGURE, decision_files, extra_figure_path
 from pipelines.planning import batches
+from pipelines.planning.cache import PlanCache, conf_files
 from pipelines.schemas import settings as settings_files
 from pipelines.studies.reader import read_study
-from pipelines.studies.study import Resolved, Resolver, Study, StudyError, available, flatten, sweep_settings
+from pipelines.studies.study import (
+    SWEEP_FILE,
+    Resolved,
+    Resolver,
+    Study,
+    StudyError,
+    available,
+    flatten,
+    sweep_settings,
+)
 
 __all__ = [
     "Plan",
@@ -431,6 +441,9 @@ class Plan:
         self.on_error: Callable[[StudyError], None] | None = None
         # The plan files shared with the jobs' own Snakemake processes (set by the Snakefile; see Handoff).
         self.handoff: Handoff | None = None
+        # The last call's plans, reused while their files are unchanged (main process; pipelines/planning/cache.py).
+        self.cache: PlanCache | None = None
+        self._cached: dict[str, dict[str, Any] | None] = {}
         self._handed: dict[str, dict[str, Any] | None] = {}
         self._resolver = Resolver(conf_dir)
         self._batches: dict[str, dict[str, tuple[str, ...]]] = {}
@@ -441,21 +454,36 @@ class Plan:
         self.decisions: dict[str, Any] = {}
 
     @classmethod
-    def load(cls, conf_dir: str, validate: bool = True) -> Plan:
+    def load(cls, conf_dir: str, validate: bool = True, cache: PlanCache | None = None) -> Plan:
         """The studies of conf/ and the pipeline's settings, checked. ``validate=False`` (a job's own
         Snakemake, after the main process checked the same files) leaves out the scenario files' check
-        against the model's schema, which only validates."""
+        against the model's schema, which only validates. ``cache``: the last call's reads and checks of
+        the files that are unchanged, and its plans (pipelines/planning/cache.py), kept as the plan's."""
         from model.schema import check_encoding
 
         check_encoding(conf_dir)  # before any file is parsed: Hydra's own reads would fail naming none
         folder = os.path.join(conf_dir, "study")
-        studies = {
-            name: read_study(os.path.join(folder, f"{name}.yaml"), conf_dir) for name in available(conf_dir, "study")
-        }
+        memo = cache.memo if cache is not None else (lambda kind, name, deps, compute: compute())
+        # what a study file's reading depends on besides it: the point limit, which groups and scenarios exist
+        around = [os.path.join(conf_dir, SWEEP_FILE), os.path.abspath(conf_dir) + os.sep]
+
+        def study(name):
+            path = os.path.join(folder, f"{name}.yaml")
+            return memo("study", name, [os.path.abspath(path), *around], lambda: read_study(path, conf_dir))
+
+        studies = {name: study(name) for name in available(conf_dir, "study")}
         # conf/'s own files, checked by their schemas (pipelines/schemas/settings.py) before any job is planned
         published_path = os.path.join(conf_dir, "published.yaml")
         report_path = os.path.join(conf_dir, "report.yaml")
-        typed = {name: settings_files.load(conf_dir, name) for name in settings_files.FILES}
+        typed, sweep = memo(
+            "settings",
+            "files",
+            [os.path.abspath(os.path.join(conf_dir, name)) for name in settings_files.FILES],
+            lambda: (
+                {name: settings_files.load(conf_dir, name) for name in settings_files.FILES},
+                sweep_settings(conf_dir),
+            ),
+        )
         settings_files.check_published(typed["published.yaml"], published_path)
         published, report = plain(typed["published.yaml"]), plain(typed["report.yaml"])
         for i, h in enumerate(published["headline"]):
@@ -474,8 +502,13 @@ class Plan:
                 f"{studies[ref].path}: outputs='summary': the reference study's timeseries draw "
                 "Fig. 1 to 7; expected outputs: timeseries or cells"
             )
-        if validate:
-            check_scenarios(conf_dir)
+        if validate:  # every scenario against the model's schema, and the group options they choose
+            groups = [
+                f
+                for f in conf_files(conf_dir)
+                if f.endswith(".yaml") and os.path.relpath(f, conf_dir).split(os.sep)[0] not in ("study", "decision")
+            ]
+            memo("checked", "scenarios", groups, lambda: check_scenarios(conf_dir) or True)
         from pipelines.schemas.decision import load_decisions
 
         decisions = load_decisions(conf_dir, studies)
@@ -490,8 +523,9 @@ class Plan:
                     f"{published_path}: tables.{name}.axis={table['axis']!r} is not an axis of "
                     f"conf/study/{table['study']}.yaml"
                 )
-        plan = cls(conf_dir, studies, published, report, sweep_settings(conf_dir))
+        plan = cls(conf_dir, studies, published, report, sweep)
         plan.decisions = decisions
+        plan.cache = cache
         return plan
 
     # ---- batches (cheap: the study's scenario is composed once, no point) ---
@@ -509,9 +543,17 @@ class Plan:
             self._handed[study] = self.handoff.read(study)
         return self._handed[study]
 
+    def _cached_plan(self, study: str) -> dict[str, Any] | None:
+        """The last call's plan of the study, while every file it was made from is unchanged (PlanCache); else None."""
+        if self.cache is None:
+            return None
+        if study not in self._cached:
+            self._cached[study] = self.cache.get(study)
+        return self._cached[study]
+
     def batches(self, study: str) -> dict[str, tuple[str, ...]]:
         """batch id -> point ids, for one study."""
-        handed = self._handed_plan(study)
+        handed = self._handed_plan(study) or self._cached_plan(study)
         if handed is not None and study not in self._batches:
             self._batches[study] = {b: tuple(ids) for b, ids in handed["batches"].items()}
             self._resources[study] = handed["resources"]
@@ -564,42 +606,77 @@ class Plan:
     def planned(self, study: str) -> StudyPlan:
         if study not in self._planned:
             s = self.studies[study]
-            try:
-                resolved = {p.id: self._resolver.resolve(s, p) for p in s.points}
-            except StudyError as exc:
-                self._fail(exc)
-            groups = self.batches(study)
-            digests = {b: batches.batch_digest([[p, resolved[p].digest] for p in ids], s) for b, ids in groups.items()}
-            bases = {
-                key: flatten(obj)
-                for key, obj in self._resolver.bases().items()
-                if key in {r.base for r in resolved.values()}
-            }
-            self._planned[study] = StudyPlan(s, groups, resolved, digests, bases)
-            try:
-                check_study_columns(s, self.summary_columns(study))
-            except StudyError as exc:
-                del self._planned[study]  # refused again if asked again
-                self._fail(exc)
+            cached = self._cached_plan(study)
+            if cached is not None:
+                groups = self.batches(study)
+                self._planned[study] = StudyPlan(
+                    s, groups, cached["point_digests"], cached["digests"], cached["bases"], cached["columns"]
+                )
+            else:
+                self._planned[study] = self._plan(s)
+            groups, digests = self._planned[study].batches, self._planned[study].digests
             if self.handoff is not None:
                 self.handoff.save(study, groups, digests, self._resources[study], self._point_cost_s[study])
             if self.code_digest is not None and (self.handoff is None or self.handoff.write):
                 recorded = {b: batches.read_recorded(batches.batch_path(study, b)) for b in groups}
-                line = batches.changes(s, groups, digests, bases, self.code_digest, recorded)
+                line = batches.changes(s, groups, digests, self._planned[study].bases, self.code_digest, recorded)
                 if line:
                     print(line, file=sys.stderr)
         return self._planned[study]
 
+    def _plan(self, s: Study) -> StudyPlan:
+        """Compose and check every point of a study (and keep the plan in the cache, if there is one)."""
+        try:
+            resolved = {p.id: self._resolver.resolve(s, p) for p in s.points}
+        except StudyError as exc:
+            self._fail(exc)
+        groups = self.batches(s.name)
+        digests = {b: batches.batch_digest([[p, resolved[p].digest] for p in ids], s) for b, ids in groups.items()}
+        used = {r.base for r in resolved.values()}
+        bases = {key: flatten(obj) for key, obj in self._resolver.bases().items() if key in used}
+        columns = dict.fromkeys([*s.axes, "point"])
+        for r in resolved.values():
+            columns.update(dict.fromkeys(r.point.values))
+        for r in resolved.values():
+            columns.update(dict.fromkeys(batches.point_columns(r.config)))
+        point_digests = {p: r.digest for p, r in resolved.items()}
+        planned = StudyPlan(s, groups, point_digests, digests, bases, tuple(columns))
+        try:
+            check_study_columns(s, list(planned.columns))
+        except StudyError as exc:
+            self._fail(exc)  # not kept: refused again if asked again
+        if self.cache is not None:
+            self.cache.put(s.name, self._cache_entry(s.name, planned), self._inputs(s, used, resolved.values()))
+        return planned
+
+    def _cache_entry(self, study: str, planned: StudyPlan) -> dict[str, Any]:
+        return {
+            "batches": {b: list(ids) for b, ids in planned.batches.items()},
+            "resources": self._resources[study],
+            "point_cost_s": self._point_cost_s[study],
+            "point_digests": planned.point_digests,
+            "digests": planned.digests,
+            "bases": planned.bases,
+            "columns": planned.columns,
+        }
+
+    def _inputs(self, s: Study, used: set[str], resolved: Iterable[Resolved]) -> list[str]:
+        """The files a study's plan is made from: its file, conf/sweep.yaml, what its bases compose, its data files."""
+        from model.io import data_path
+        from pipelines.planning.cache import composed_files
+        from pipelines.studies.study import data_files
+
+        files = [os.path.join(self.conf_dir, "study", f"{s.name}.yaml"), os.path.join(self.conf_dir, SWEEP_FILE)]
+        for base in sorted(used | {f"scenario={s.scenario}"}):
+            composed = composed_files(self.conf_dir, tuple(base.split(",")))
+            files += conf_files(self.conf_dir) if composed is None else composed
+        names = {name for r in resolved for name in data_files(r.config)}
+        return files + [os.path.abspath(data_path(name)) for name in sorted(names)]
+
     def summary_columns(self, study: str) -> list[str]:
         """The columns results/<study>/summary.parquet will have, from its points' configs (no run): its
         axes, point, then each figure any of its points' rows has (batches.point_columns, model/columns.py)."""
-        plan = self.planned(study)
-        columns = dict.fromkeys([*plan.study.axes, "point"])
-        for r in plan.resolved.values():
-            columns.update(dict.fromkeys(r.point.values))
-        for r in plan.resolved.values():
-            columns.update(dict.fromkeys(batches.point_columns(r.config)))
-        return list(columns)
+        return list(self.planned(study).columns)
 
     def decision_summaries(self, name: str) -> list[str]:
         """A decision's studies' summaries (rule decision_report's input), its objectives' columns checked
@@ -740,6 +817,7 @@ class Plan:
 class StudyPlan:
     study: Study
     batches: dict[str, tuple[str, ...]]  # batch id -> point ids
-    resolved: dict[str, Resolved]  # point id -> its config
+    point_digests: dict[str, str]  # point id -> its config's digest
     digests: dict[str, str]  # batch id -> batch digest
     bases: dict[str, dict[str, Any]]  # base overrides -> its flattened config
+    columns: tuple[str, ...]  # the summary's columns (Plan.summary_columns)

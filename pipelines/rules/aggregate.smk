@@ -14,7 +14,10 @@ rule aggregate_study:
     resources:
         **RULE_RESOURCES,
     params:
-        points=lambda w: PLAN.point_ids(w.study),
+        # the point ids in a file named by their digest (pipelines/core/handed.py): 768 of a sampled study
+        points=lambda w: hand_over(
+            f"aggregate_study.{w.study}", PLAN.point_ids(w.study), write=workflow.is_main_process
+        ),
         axes=lambda w: list(PLAN.studies[w.study].axes),
         scenario=lambda w: PLAN.studies[w.study].scenario,
         description=lambda w: PLAN.studies[w.study].description,

@@ -6,6 +6,7 @@
 # its caption (captions/*.rst, Jinja templates filled from the rule's params: the captions of
 # conf/report.yaml, the paper's table titles, each study's description and figure layout).
 
+from pipelines.core.handed import hand_over  # noqa: E402
 from pipelines.core.paths import TYRE_FIGURE, decision_files  # noqa: E402
 from pipelines.repro.check import read_baseline_studies  # noqa: E402
 from pipelines.reporting.report import USER_STUDIES, study_caption, study_info, table_title  # noqa: E402
@@ -135,11 +136,19 @@ rule report:
     resources:
         **RULE_RESOURCES,
     params:
-        studies={n: study_info(s, PLAN.report["rule_figures"].get(n)) for n, s in PLAN.reported.items()},
-        decisions={n: d.as_params() for n, d in PLAN.reported_decisions.items()},
-        baseline=[s for s in [*PLAN.reported, *PLAN.reported_decisions] if s in BASELINE_STUDIES],
-        # the README lists the baseline's scenarios: a user's study must not move it (user_studies.md names its own)
-        scenarios=PLAN.scenarios(BASELINE_STUDIES),
+        # the studies (every axis value), decisions, baseline and scenarios, in a file named by their digest
+        # (pipelines/core/handed.py): a changed value reruns the report, and its reason line names the file
+        info=hand_over(
+            "report",
+            dict(
+                studies={n: study_info(s, PLAN.report["rule_figures"].get(n)) for n, s in PLAN.reported.items()},
+                decisions={n: d.as_params() for n, d in PLAN.reported_decisions.items()},
+                baseline=[s for s in [*PLAN.reported, *PLAN.reported_decisions] if s in BASELINE_STUDIES],
+                # the README lists the baseline's scenarios: a user's study must not move it (user_studies.md names its own)
+                scenarios=PLAN.scenarios(BASELINE_STUDIES),
+            ),
+            write=workflow.is_main_process,
+        ),
         code=CODE["report"],
     script:
         "../scripts/report.py"

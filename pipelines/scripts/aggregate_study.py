@@ -3,7 +3,7 @@
 I/O only: the job's files and params go to pipelines/jobs/aggregate.py; the logic is there.
 """
 
-from pipelines.core import joblog
+from pipelines.core import handed, joblog
 from pipelines.jobs import aggregate
 
 sm = globals()["snakemake"]
@@ -11,7 +11,7 @@ joblog.start(sm)
 aggregate.run(
     list(sm.input),
     sm.output[0],
-    list(sm.params.points),
+    handed.read(sm.params.points),
     list(sm.params.axes),
     sm.wildcards.study,
     sm.params.scenario,

@@ -3,11 +3,12 @@
 I/O only: the job's files and params go to pipelines/reporting/report.py; the logic is there.
 """
 
-from pipelines.core import joblog
+from pipelines.core import handed, joblog
 from pipelines.reporting import report
 
 sm = globals()["snakemake"]
 joblog.start(sm)
+info = handed.read(sm.params.info)  # studies, decisions, baseline, scenarios (pipelines/core/handed.py)
 report.run(
     list(sm.input.tables),
     sm.input.comparison,
@@ -15,13 +16,13 @@ report.run(
     list(sm.input.study_tables),
     list(sm.input.study_figures),
     sm.input.report_conf,
-    dict(sm.params.studies),
-    list(sm.params.baseline),
-    sm.params.scenarios,
+    info["studies"],
+    info["baseline"],
+    info["scenarios"],
     sm.output.readme,
     sm.output.user_studies,
     tyre_figure=sm.input.tyre_figure,
-    decisions=dict(sm.params.decisions),
+    decisions=info["decisions"],
     decision_tables=list(sm.input.decision_tables),
     validation_table=next(iter(sm.input.validation_table), None),
     validation_figures=list(sm.input.validation_figures),

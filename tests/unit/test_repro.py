@@ -464,6 +464,23 @@ def test_clean_deletes_a_studys_extra_figures_and_their_logs(tmp_path):
     assert not (logs / "mine.runs.log").exists()
 
 
+def test_clean_deletes_a_studys_cached_plan_and_reading_and_no_other(tmp_path):
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)
+    work = tmp_path / "work"
+    kept = []
+    for kind in ("plan", "study"):
+        folder = work / ".cache" / "ebaja-plan" / kind
+        folder.mkdir(parents=True)
+        (folder / "mine.pickle").write_bytes(b"plan")
+        (folder / "mine2.pickle").write_bytes(b"plan")
+        kept.append(folder / "mine2.pickle")
+    (work / "results" / "mine" / "batches").mkdir(parents=True)
+    assert os.path.join(".cache", "ebaja-plan", "plan", "mine.pickle") in clean.clean("mine", str(work), str(conf))
+    assert sorted(work.joinpath(".cache").rglob("*.pickle")) == sorted(kept)
+
+
 def test_clean_deletes_a_studys_rule_figures_too(tmp_path):
     from pipelines import clean
 

@@ -97,6 +97,22 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     assert changed["aggregate_study"] == changed["study_report"] == 1
 
 
+def test_a_changed_list_of_points_reruns_its_aggregate_with_a_short_reason_line(tmp_path, conf):
+    # 40 point ids in a param would make a reason line of old and new ids, 1,600 characters
+    masses = ", ".join(str(m) for m in range(200, 280, 2))
+    study = conf / "study" / "tiny.yaml"
+    study.write_text(f"scenario: reference\naxes:\n  vehicle.mass_kg: {masses}\n")
+    work = tmp_path / "work"
+    target = "results/tiny/summary.parquet"
+    assert snakemake(work, target, conf=conf).returncode == 0
+    study.write_text(study.read_text().replace(", 278", ", 278, 281"))
+    dry = snakemake(work, "-n", target, conf=conf)
+    assert planned_jobs(dry.stdout)["aggregate_study"] == 1  # the changed value reruns it
+    block = re.search(r"^rule aggregate_study:\n((?:    .*\n)+)", dry.stdout, re.M).group(1)
+    reason = next(line for line in block.splitlines() if line.strip().startswith("reason:"))
+    assert "Params have changed" in reason and len(reason) < 500, reason
+
+
 def test_changing_a_config_value_reruns_exactly_the_points_that_use_it(tmp_path, conf):
     (conf / "study" / "tiny.yaml").write_text(
         "scenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 290\n"

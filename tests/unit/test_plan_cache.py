@@ -1,0 +1,204 @@
+"""The last call's plan reused (pipelines/planning/cache.py): equal to a fresh plan, a study composed again when
+its file, a file its bases compose or the planning code changed, and a damaged cache file never trusted."""
+
+import os
+import shutil
+
+import pytest
+
+from pipelines.planning import cache as plan_cache
+from pipelines.planning import plan
+from pipelines.studies.study import Resolver
+from tests.helpers import ROOT
+
+TINY = "scenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 270, 290\n"
+OTHER = "scenario: reference\naxes:\n  motor.gear_ratio: 8, 9\n"
+
+
+@pytest.fixture
+def conf(tmp_path):
+    target = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), target)
+    (target / "study" / "tiny.yaml").write_text(TINY)
+    (target / "study" / "other.yaml").write_text(OTHER)
+    return str(target)
+
+
+@pytest.fixture
+def folder(tmp_path):
+    return str(tmp_path / "cache")
+
+
+def cached_plan(conf, folder, key="key"):
+    return plan.Plan.load(conf, cache=plan_cache.PlanCache(conf, folder, key=key))
+
+
+def composed_studies(monkeypatch):
+    """The studies whose points are resolved from here on, in order."""
+    seen = []
+    resolve = Resolver.resolve
+
+    def recorded(self, study, point):
+        seen.append(study.name)
+        return resolve(self, study, point)
+
+    monkeypatch.setattr(Resolver, "resolve", recorded)
+    return seen
+
+
+def plan_of(p, study):
+    """Everything a call takes from a study's plan."""
+    s = p.planned(study)
+    return {
+        "batches": s.batches,
+        "point_digests": s.point_digests,
+        "digests": s.digests,
+        "bases": s.bases,
+        "columns": s.columns,
+        "resources": p._resources[study],
+        "point_cost_s": p._point_cost_s[study],
+        "summary_columns": p.summary_columns(study),
+    }
+
+
+def test_a_reused_plan_equals_a_fresh_plan_and_composes_nothing(conf, folder, monkeypatch):
+    fresh = plan_of(cached_plan(conf, folder), "tiny")
+    assert os.listdir(os.path.join(folder, "plan")) == ["tiny.pickle"]
+
+    def no_composing(*args, **kwargs):
+        raise AssertionError("a plan reused from the cache composed")
+
+    monkeypatch.setattr(Resolver, "resolve", no_composing)
+    monkeypatch.setattr(Resolver, "composed", no_composing)
+    assert plan_of(cached_plan(conf, folder), "tiny") == fresh
+
+
+def test_the_study_files_and_settings_read_back_equal_a_fresh_read(conf, folder):
+    first, fresh = cached_plan(conf, folder), plan.Plan.load(conf)
+    again = cached_plan(conf, folder)
+    assert again.cache.get("sensitivity_vehicle", "study") is not None  # a sampled study, read back
+    assert again.studies == fresh.studies == first.studies
+    assert again.settings == fresh.settings and again.published == fresh.published and again.report == fresh.report
+
+
+def test_editing_one_study_file_plans_that_study_again_and_no_other(conf, folder, monkeypatch):
+    first = cached_plan(conf, folder)
+    first.planned("tiny"), first.planned("other")
+    with open(os.path.join(conf, "study", "other.yaml"), "w") as fh:
+        fh.write(OTHER.replace("8, 9", "8, 9, 10"))
+    seen = composed_studies(monkeypatch)
+    again = cached_plan(conf, folder)
+    again.planned("tiny"), again.planned("other")
+    assert set(seen) == {"other"} and len(seen) == 3
+    assert len(again.planned("other").point_digests) == 3
+    assert plan_of(again, "other") == plan_of(plan.Plan.load(conf, validate=False), "other")
+
+
+def test_editing_a_group_file_a_study_composes_plans_it_again(conf, folder, monkeypatch):
+    before = plan_of(cached_plan(conf, folder), "tiny")
+    vehicle = os.path.join(conf, "vehicle", "ebaja_atv.yaml")
+    with open(vehicle) as fh:
+        text = fh.read()
+    with open(vehicle, "w") as fh:
+        fh.write(text.replace("drag_coefficient: ", "drag_coefficient: 0.1 #", 1))
+    seen = composed_studies(monkeypatch)
+    after = plan_of(cached_plan(conf, folder), "tiny")
+    assert seen == ["tiny"] * 3
+    assert all(after["digests"][b] != before["digests"][b] for b in before["digests"])
+    assert after == plan_of(plan.Plan.load(conf, validate=False), "tiny")
+
+
+def test_editing_a_group_option_the_study_does_not_choose_reuses_its_plan(conf, folder, monkeypatch):
+    cached_plan(conf, folder).planned("tiny")
+    unused = os.path.join(conf, "cycle", "ece15.yaml")  # the reference scenario drives atv_competition
+    with open(unused, "a") as fh:
+        fh.write("# an edit of a cycle no point drives\n")
+    seen = composed_studies(monkeypatch)
+    cached_plan(conf, folder).planned("tiny")
+    assert seen == []
+
+
+@pytest.mark.parametrize(
+    "damage",
+    [
+        lambda data: data[: len(data) // 2],  # truncated
+        lambda data: data.replace(plan_cache.VERSION, b"0", 1),  # another version
+        lambda data: data[:-3] + bytes([data[-3] ^ 1]) + data[-2:],  # a byte of the payload flipped
+        lambda data: b"",
+    ],
+    ids=["truncated", "another-version", "flipped-byte", "empty"],
+)
+def test_a_damaged_cache_file_is_planned_again_and_rewritten(conf, folder, monkeypatch, damage):
+    fresh = plan_of(cached_plan(conf, folder), "tiny")
+    path = os.path.join(folder, "plan", "tiny.pickle")
+    with open(path, "rb") as fh:
+        data = fh.read()
+    with open(path, "wb") as fh:
+        fh.write(damage(data))
+    seen = composed_studies(monkeypatch)
+    rebuilt = cached_plan(conf, folder)
+    assert plan_of(rebuilt, "tiny") == fresh and seen == ["tiny"] * 3
+    assert "damaged" in rebuilt.cache.why["tiny", "plan"]
+    assert cached_plan(conf, folder).cache.get("tiny") is not None  # whole again
+
+
+def test_a_cache_of_other_planning_code_is_not_used(conf, folder, monkeypatch):
+    cached_plan(conf, folder).planned("tiny")
+    seen = composed_studies(monkeypatch)
+    other = cached_plan(conf, folder, key="another key")
+    other.planned("tiny")
+    assert seen == ["tiny"] * 3 and "other code" in other.cache.why["tiny", "plan"]
+
+
+@pytest.fixture(scope="module")
+def checkout(tmp_path_factory):
+    """A copy of the project's code, to edit."""
+    root = tmp_path_factory.mktemp("checkout")
+    for package in ("model", "pipelines"):
+        shutil.copytree(os.path.join(ROOT, package), root / package, ignore=shutil.ignore_patterns("__pycache__"))
+    return root
+
+
+@pytest.mark.parametrize(
+    "source, keyed",
+    [
+        ("pipelines/planning/plan.py", True),
+        ("pipelines/studies/study.py", True),
+        ("model/config.py", True),
+        ("pipelines/reporting/report.py", False),
+        ("pipelines/reporting/figures.py", False),
+    ],
+)
+def test_the_cache_key_follows_the_planning_code_and_not_the_report(checkout, source, keyed):
+    before = plan_cache.code_key("conf", str(checkout))
+    path = checkout / source
+    text = path.read_text()
+    try:
+        path.write_text(text.replace('"""', '"""An edited message. ', 1))
+        assert (plan_cache.code_key("conf", str(checkout)) != before) is keyed
+    finally:
+        path.write_text(text)
+
+
+@pytest.mark.parametrize(
+    "scenario", sorted(os.path.splitext(f)[0] for f in os.listdir(os.path.join(ROOT, "conf", "scenario")))
+)
+def test_the_files_a_base_composes_include_every_file_hydra_reads(scenario):
+    from hydra import initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.types import RunMode
+
+    from model.configure import register
+
+    conf = os.path.join(ROOT, "conf")
+    overrides = [f"scenario={scenario}", "motor=pmsm_8p4kw_losses"]
+    register()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=conf, version_base=None):
+        found = GlobalHydra.instance().config_loader().compute_defaults_list("config", overrides, RunMode.RUN)
+    read = {os.path.join(conf, f"{d.config_path}.yaml") for d in found.defaults}
+    read = {p for p in read if os.path.isfile(p)}
+    files = set(plan_cache.composed_files(conf, tuple(overrides)))
+    assert read <= files, sorted(read - files)
+    assert os.path.join(conf, "motor", "common", "pmsm_8p4kw.yaml") in files  # a config a defaults list includes
+    assert not any(f.startswith(os.path.join(conf, "study")) for f in files)
