@@ -32,6 +32,8 @@ FOLDER = os.path.join(".cache", "ebaja-plan")
 MAGIC = b"ebaja-plan-cache"
 VERSION = b"1"
 SUFFIX = ".pickle"
+# The key of the one entry that is not keyed by the planning code: the list of that code's files.
+SOURCES_KEY = b"planning-sources"
 # What composes, samples and digests the points besides the project's own code.
 PACKAGES = ("hydra-core", "omegaconf", "SALib", "scipy", "numpy")
 
@@ -45,16 +47,16 @@ def file_digest(path: str) -> str | None:
         return None
 
 
-def code_key(conf_dir: str, root: str | None = None) -> str:
+def code_key(conf_dir: str, root: str | None = None, sources: list[str] | None = None) -> str:
     """What every cached plan depends on beside its own files: the planning code (of the checkout `root`, by
-    default this one), the packages, conf/'s place."""
+    default this one; `sources`, if known: what plan.py imports), the packages, conf/'s place."""
     from importlib import metadata
 
     from pipelines.core.paths import ROOT
     from pipelines.core.provenance import imported_sources, source_digest
 
     root = root or ROOT
-    sources = imported_sources(os.path.join(root, "pipelines", "planning", "plan.py"), root)
+    sources = sources or imported_sources(os.path.join(root, "pipelines", "planning", "plan.py"), root)
     versions = []
     for name in PACKAGES:
         try:
@@ -144,9 +146,23 @@ class PlanCache:
 
     def __init__(self, conf_dir: str, folder: str = FOLDER, key: str | None = None):
         self.conf_dir, self.folder = os.path.abspath(conf_dir), folder
-        self.key = (key or code_key(conf_dir)).encode()
         self._digests: dict[str, str | None] = {}
-        self.why: dict[str, str] = {}
+        self.why: dict[tuple[str, str], str] = {}
+        self.key = (key or self._code_key()).encode()
+
+    def _code_key(self) -> str:
+        """code_key, with the list of the planning code's sources (a parse of each) kept like a code digest."""
+        from pipelines.core.paths import ROOT
+        from pipelines.core.provenance import PROJECT_PACKAGES, imported_sources
+
+        self.key = SOURCES_KEY
+        found = self.get("planning", "sources")
+        if found is not None:
+            return code_key(self.conf_dir, sources=found["value"])
+        sources = imported_sources(os.path.join(ROOT, "pipelines", "planning", "plan.py"))
+        trees = [os.path.join(ROOT, p) + os.sep for p in PROJECT_PACKAGES]
+        self.put("planning", {"value": sources}, [*sources, *trees], "sources")
+        return code_key(self.conf_dir, sources=sources)
 
     def path(self, study: str, kind: str = "plan") -> str:
         return os.path.join(self.folder, kind, study + SUFFIX)

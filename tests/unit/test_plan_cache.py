@@ -202,3 +202,9 @@ def test_the_files_a_base_composes_include_every_file_hydra_reads(scenario):
     assert read <= files, sorted(read - files)
     assert os.path.join(conf, "motor", "common", "pmsm_8p4kw.yaml") in files  # a config a defaults list includes
     assert not any(f.startswith(os.path.join(conf, "study")) for f in files)
+
+
+def test_the_planning_code_key_read_back_equals_a_fresh_one(folder):
+    first = plan_cache.PlanCache("conf", folder)
+    assert os.listdir(os.path.join(folder, "sources")) == ["planning.pickle"]
+    assert plan_cache.PlanCache("conf", folder).key == first.key == plan_cache.code_key("conf").encode()
