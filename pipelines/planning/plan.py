@@ -305,10 +305,12 @@ def check_cross_files(
 
 def check_study_columns(study: Study, columns: list[str]) -> None:
     """The columns a study file names (figure_columns, table_columns, sensitivity.outputs) are its summary's
-    (Plan.summary_columns)."""
-    named = {key: getattr(study, key) or () for key in ("figure_columns", "table_columns")}
+    (Plan.summary_columns). The outputs first: a sensitivity study's figure draws them unless it names its own
+    figure_columns, and a typo is named where it was written."""
+    named = {}
     if study.design is not None and study.design.method is not None:
         named["sensitivity.outputs"] = study.design.outputs
+    named.update({key: getattr(study, key) or () for key in ("figure_columns", "table_columns")})
     for key, names in named.items():
         for i, name in enumerate(names):
             if name not in columns:

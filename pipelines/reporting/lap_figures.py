@@ -94,7 +94,12 @@ def _tracks(runs: dict[str, tuple[pd.DataFrame, Any]]) -> dict[str, Any]:
     return {label: track.load(c.cycle.track) for label, (_, c) in runs.items()}
 
 
-def _panel_title(label: str, ts: pd.DataFrame, length_m: float) -> str:
+def panel_title(label: str, ts: pd.DataFrame, length_m: float) -> str:
+    """The panel's title: the flying lap's time, or why there is none (a run shorter than its two laps, as a
+    short sim.duration_s gives: its panel stays empty rather than the figure failing)."""
+    if flying(ts, length_m).empty:
+        driven = float(ts["distance_km"].max()) * 1000.0 if len(ts) else 0.0
+        return f"{label}: no flying lap (drove {driven:.0f} m of the {2.0 * length_m:.0f} m it needs)"
     return f"{label}: flying lap {lap_time_s(ts, length_m):.1f} s"
 
 
@@ -107,7 +112,7 @@ def track_speed_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, pa
     tracks = _tracks(runs)
     laps = {label: flying(ts, tracks[label].length_m) for label, (ts, _) in runs.items()}
     speeds = np.concatenate([r["velocity_kmh"].to_numpy() for r in laps.values()])
-    norm = Normalize(vmin=float(np.floor(speeds.min())), vmax=float(np.ceil(speeds.max())))
+    norm = Normalize(vmin=float(np.floor(speeds.min())), vmax=float(np.ceil(speeds.max()))) if speeds.size else None
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(
             1, len(runs), figsize=(3.3 * len(runs) + 1.4, 5.6), layout="constrained", squeeze=False
@@ -123,7 +128,7 @@ def track_speed_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, pa
             ax.set_aspect("equal")
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
-            ax.set_title(_panel_title(label, ts, tr.length_m), fontsize=9)
+            ax.set_title(panel_title(label, ts, tr.length_m), fontsize=9)
         axes[0][0].legend(loc="best", fontsize=7)
         fig.colorbar(dots, ax=list(axes[0]), label="driven speed on the flying lap (km/h)", shrink=0.85)
         fig.suptitle(f"{title}: the course coloured by speed", fontsize=10)
@@ -157,10 +162,11 @@ def speed_distance_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str,
             ax.plot(s, rows["speed_profile_kmh"], color="C1", lw=1.3, label="profile (the driver's target)")
             ax.plot(s, rows["velocity_kmh"], color="C0", lw=1.0, ls="--", label="driven (full model)")
             ax.set_ylabel("speed (km/h)")
-            ax.set_title(_panel_title(label, ts, tr.length_m), fontsize=9)
-            top = max(top, float(rows["speed_limit_kmh"].max()), float(rows["velocity_kmh"].max()))
+            ax.set_title(panel_title(label, ts, tr.length_m), fontsize=9)
+            if len(rows):
+                top = max(top, float(rows["speed_limit_kmh"].max()), float(rows["velocity_kmh"].max()))
         for ax in axes[:-1]:
-            ax.set_ylim(0.0, 1.1 * top)
+            ax.set_ylim(0.0, 1.1 * top if top > 0 else 1.0)
         axes[0].legend(loc="lower right", ncol=3, fontsize=7)
         tr = next(iter(tracks.values()))
         axes[-1].plot(tr.distance_m, tr.z_m - tr.z_m.min(), color="C2", lw=1.0, label="course height")
@@ -185,7 +191,7 @@ def gg_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, path: str, 
         )
         for ax, (label, (ts, c)) in zip(axes[0], runs.items(), strict=True):
             rows = flying(ts, tracks[label].length_m)
-            along, across = accelerations(rows, tracks[label], c)
+            along, across = accelerations(rows, tracks[label], c) if len(rows) > 1 else (np.zeros(0), np.zeros(0))
             mu, g = c.surface.d, c.vehicle.gravity_m_s2
             planned = mu * c.cycle.grip_share
             outside = float(np.mean(np.hypot(along, across) > mu * g)) if len(along) else float("nan")
@@ -203,7 +209,8 @@ def gg_figure(runs: dict[str, tuple[pd.DataFrame, Any]], title: str, path: str, 
             ax.set_xlim(-1.1 * reach, 1.1 * reach)
             ax.set_ylim(-1.1 * reach, 1.1 * reach)
             ax.set_xlabel("lateral acceleration (m/s2, left positive)")
-            ax.set_title(f"{label}: mu = {mu:g}\n{100.0 * outside:.1f} % of the steps outside mu g", fontsize=9)
+            share = f"{100.0 * outside:.1f} % of the steps outside mu g" if len(along) else "no flying lap"
+            ax.set_title(f"{label}: mu = {mu:g}\n{share}", fontsize=9)
         axes[0][0].set_ylabel("longitudinal acceleration, grip's share (m/s2)")
         handles, labels = axes[0][0].get_legend_handles_labels()
         fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8, markerscale=4)
@@ -230,6 +237,7 @@ __all__ = [
     "lap_distance_m",
     "lap_figure",
     "lap_time_s",
+    "panel_title",
     "speed_distance_figure",
     "track_speed_figure",
 ]

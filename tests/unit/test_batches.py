@@ -87,6 +87,7 @@ def test_the_projects_studies_plan_without_composing_a_point(monkeypatch):
         "gear_acceleration_tc": 1,
         "gear_endurance_tc": 1,
         "gear_hill_climb_tc": 1,
+        "track_lap": 1,
         "track_gear_endurance": 1,
         "track_gear_lap": 1,
         "track_mass_endurance": 1,

@@ -137,3 +137,15 @@ def test_a_study_may_ask_for_the_lap_figures_and_the_rule_draws_them(tmp_path, r
     data = pd.read_csv(tmp_path / "figures" / "data" / "study_x.lap_gg.csv")
     assert data["panel"].nunique() == 2  # a panel per point, labelled by its surface
     assert out.exists()
+
+
+@pytest.mark.parametrize("kind", lap_figures.KINDS)
+def test_a_run_too_short_for_its_flying_lap_gets_an_empty_panel_that_says_so(tmp_path, runs, kind):
+    short = {label: (ts.iloc[:20], c) for label, (ts, c) in runs.items()}  # 2 s: not even the out-lap
+    lap_figures.lap_figure(kind, short, "circle", str(tmp_path / "short.png"), RENDER)
+    assert (tmp_path / "short.png").stat().st_size > 0
+
+
+def test_a_panel_without_a_flying_lap_says_how_far_the_run_drove():
+    ts = pd.DataFrame({"distance_km": [0.0, 0.05]})
+    assert lap_figures.panel_title("p", ts, 100.0) == "p: no flying lap (drove 50 m of the 200 m it needs)"
