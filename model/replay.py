@@ -53,7 +53,8 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
     temp[0] = state.temperature.mean()
     soc[0] = first.soc_pack
     for k in range(1, n):
-        out = first_call(step, state, p, dt, w, float(current_a[k]), False, thermal_p)
+        args = (state, p, dt, w, float(current_a[k]), False, thermal_p)
+        out = first_call(step, *args) if k == 1 else step(*args)  # the lock only where it may compile
         pack_v[k] = out.terminal_v
         group_v[k] = w.v_group
         temp[k] = state.temperature.mean()

@@ -333,22 +333,27 @@ def capacity_matched(b, test, found, v: ValidationSettings, groups: dict | None,
     errors there (see the module doc). A model that does not reach the cut-off within overrun_s counts as
     delivering more than measured, so the root stays bracketed."""
 
+    done: dict[float, list[dict]] = {}  # brentq evaluates the bracket's ends again, and the root is summarised
+
     def replays(scale):
-        return [replay_discharge(with_capacity_scale(b, scale), test, s, e, v, groups, tc) for s, e in found]
+        if scale not in done:
+            done[scale] = [replay_discharge(with_capacity_scale(b, scale), test, s, e, v, groups, tc) for s, e in found]
+        return done[scale]
 
     def excess_ah(scale):
         q = [r["q_model_ah"] - r["q_measured_ah"] for r in replays(scale)]
         return math.inf if any(math.isnan(x) for x in q) else float(np.mean(q))
 
     lo, hi = 0.97, 1.03
-    for _ in range(8):  # widen until the measured charge is bracketed: +-3 %, then +-6 %, ... up to +-50 %
+    for _ in range(8):  # widen until the measured charge is bracketed: +-3 %, then +-9 %, ... up to +-45 %
         if excess_ah(lo) < 0.0 < excess_ah(hi):
             break
+        checked = (lo, hi)
         lo, hi = max(lo - 0.03 * 2, 0.5), min(hi + 0.03 * 2, 1.5)
     else:
         raise ConfigError(
-            f"{v.data.path}: no capacity scale from {lo:g} to {hi:g} delivers the measured charge to the "
-            f"cut-off {v.cutoff_v:g} V; expected a cell whose capacity is within 50 % of {v.cell}'s"
+            f"{v.data.path}: no capacity scale from {checked[0]:g} to {checked[1]:g} delivers the measured charge "
+            f"to the cut-off {v.cutoff_v:g} V; expected a cell whose capacity is within 45 % of {v.cell}'s"
         )
     scale = brentq(excess_ah, lo, hi, xtol=MATCH_SCALE_TOLERANCE)
     s = summarise(replays(scale), is_module, False)

@@ -76,8 +76,8 @@ def lap_time_s(ts: pd.DataFrame, length_m: float) -> float:
 
 
 def check_lap_runs(runs: dict[str, tuple[pd.DataFrame, Any]]) -> None:
-    """Every run is a drive round a track with the lap columns and a flying lap; ValueError names the first
-    that is not."""
+    """Every run is a drive round a track with the lap columns; ValueError names the first that is not (a run
+    too short for its flying lap is drawn as an empty panel that says so: panel_title)."""
     for label, (ts, c) in runs.items():
         missing = [k for k in LAP_COLUMNS if k not in ts.columns]
         if missing or getattr(c.cycle, "source", None) != "track":
