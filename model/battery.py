@@ -793,11 +793,17 @@ advance_2rc = _pack_step(False, True)
 advance_thermal_2rc = _pack_step(True, True)
 
 
+def pack_step_for(lumped: bool, two_rc: bool):
+    """The compiled step of a pack, isothermal or lumped, with one RC branch or two: advance, advance_thermal,
+    or their _2rc."""
+    if lumped:
+        return advance_thermal_2rc if two_rc else advance_thermal
+    return advance_2rc if two_rc else advance
+
+
 def pack_step(p: PackParams, thermal_p: thermal.ThermalParams):
-    """The compiled step of this pack: advance, advance_thermal, or their _2rc (a second RC branch)."""
-    if thermal_p.lumped:
-        return advance_thermal_2rc if p.two_rc else advance_thermal
-    return advance_2rc if p.two_rc else advance
+    """The compiled step of this pack."""
+    return pack_step_for(thermal_p.lumped, p.two_rc)
 
 
 def rc_stored_j(state: PackState, p: PackParams, thermal_p: thermal.ThermalParams, w: StepCoefficients) -> float:

@@ -22,7 +22,7 @@ one CPU kind share theirs, and whatever they race on is compiled for them.
 ``NUMBA_CACHE_DIR``, when set, is the folder used instead (no CPU subfolder).
 
 **The cache, per version of the model's code.** numba checks a cached
-function against its own file only: ``timeloop._loop`` compiles the battery's,
+function against its own file only: ``timeloop._loop`` (each of its variants, ``loop_for``) compiles the battery's,
 the motor's and every other module's kernels into itself, and an edit to
 ``battery.py`` alone would leave the cached loop running the old cell step
 (numba's documented limit). So the per-CPU folder has a subfolder per digest

@@ -27,9 +27,11 @@ held over it):
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import time
+import types
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
@@ -455,7 +457,12 @@ def _allowed_cap(
     return (-math.inf, lo) if t_want >= 0.0 else (lo, math.inf)
 
 
-@kernel
+# The pack _loop drives, constants of each compiled loop (loop_for): these are the paper's pack, the
+# isothermal first-order one, and the names _loop reads them by.
+LUMPED = False  # battery.thermal.model=lumped: a temperature per cell, which derates the pack
+PACK_STEP = battery.advance  # the pack's compiled step, battery.pack_step
+
+
 def _loop(
     v_ref,
     grade_dist,
@@ -608,7 +615,7 @@ def _loop(
             shift, i_max_v, i_min_v = balancing.plan(state, pp, w)
             e_avail = e_pack - shift
         i_step = battery.current_for_power(p_elec, e_avail, r_pack)
-        derate = thermal.derating(pack.t_max_k, hp) if hp.lumped else 1.0
+        derate = thermal.derating(pack.t_max_k, hp) if LUMPED else 1.0
         i_min, i_max, why = battery.current_limits(
             e_avail, r_pack, i_max_v, i_min_v, soc_pack < pp.soc_regen_max, derate
         )
@@ -694,15 +701,7 @@ def _loop(
 
         # 4. the pack delivers it; every flow is booked over the distance the
         # step travelled, so kinetic energy and work close step by step
-        if hp.lumped:
-            if pp.two_rc:
-                pack = battery.advance_thermal_2rc(state, pp, dt, w, i_step, track_cells, hp)
-            else:
-                pack = battery.advance_thermal(state, pp, dt, w, i_step, track_cells, hp)
-        elif pp.two_rc:
-            pack = battery.advance_2rc(state, pp, dt, w, i_step, track_cells, hp)
-        else:
-            pack = battery.advance(state, pp, dt, w, i_step, track_cells, hp)
+        pack = PACK_STEP(state, pp, dt, w, i_step, track_cells, hp)
         e_pack, r_pack, soc_pack = pack.e_pack_v, pack.r_pack_ohm, pack.soc_pack
         power = pack.terminal_v * i_step
         acc.terminal_j += power * dt
@@ -761,6 +760,24 @@ def _loop(
         now.brake_force_n = f_brake
         now.limit = limit
     return n, row, reason, wheel_speed
+
+
+@functools.cache
+def loop_for(lumped: bool, two_rc: bool):
+    """_loop compiled for one kind of pack: isothermal or lumped (lumped), one RC branch or two (two_rc).
+
+    The pack's step and whether it derates with temperature are constants of each compiled loop, as
+    battery.pack_step's variants are of theirs, so a run compiles the loop with its own step inlined and
+    not the three it never takes: on a fresh machine, the paper's reference run waits for a third less
+    compiling. The loop is one source: each variant is _loop's code under its own globals and its own
+    name (numba files a cached function by its name).
+    """
+    name = "_loop" + ("_thermal" if lumped else "") + ("_2rc" if two_rc else "")
+    namespace = dict(_loop.__globals__, LUMPED=lumped, PACK_STEP=battery.pack_step_for(lumped, two_rc))
+    variant = types.FunctionType(_loop.__code__, namespace, name, _loop.__defaults__)
+    variant.__qualname__ = name
+    variant.__doc__ = _loop.__doc__
+    return kernel(variant)
 
 
 @dataclass(frozen=True)
@@ -848,7 +865,7 @@ def run(cfg: Any) -> RawRun:
 
     t0, c0 = time.perf_counter(), time.thread_time()
     steps, rows, reason, wheel_speed = first_call(
-        _loop,
+        loop_for(hp.lumped, pp.two_rc),
         v_ref,
         grade_dist,
         grade_rad,

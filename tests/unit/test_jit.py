@@ -17,7 +17,7 @@ def test_the_kernels_are_cached_in_a_folder_named_by_the_cpu_numba_compiles_for(
     key = jit.cpu_key()
     assert key.startswith(binding.get_host_cpu_name() + "-") and os.sep not in key
     assert jit.config.CACHE_DIR.endswith(os.path.join(key, jit.sources_key())) or os.environ.get("NUMBA_CACHE_DIR")
-    path = timeloop._loop._cache._cache_path  # the folder numba chose when the kernel was defined
+    path = timeloop.loop_for(False, False)._cache._cache_path  # the folder numba chose when the kernel was defined
     assert path.startswith(jit.config.CACHE_DIR + os.sep)
 
 
@@ -140,3 +140,16 @@ def test_a_kernel_already_compiled_here_is_called_without_the_lock():
     held.close()
     worker.join(60)
     assert before_release == [6.0]
+
+
+@pytest.mark.parametrize("lumped", [False, True])
+@pytest.mark.parametrize("two_rc", [False, True])
+def test_each_kind_of_pack_gets_a_loop_of_its_own_with_only_its_step(lumped, two_rc):
+    from model import battery
+
+    loop = timeloop.loop_for(lumped, two_rc)
+    names = {timeloop.loop_for(a, b).py_func.__name__ for a in (False, True) for b in (False, True)}
+    assert len(names) == 4  # four cache entries, never one overwritten by another variant
+    assert loop.py_func.__globals__["PACK_STEP"] is battery.pack_step_for(lumped, two_rc)
+    assert loop.py_func.__globals__["LUMPED"] is lumped
+    assert loop.py_func.__code__ is timeloop._loop.__code__  # one source
