@@ -60,12 +60,12 @@ from pipelines.planning.plan import (
     Plan,
     StudyError,
     existing_outputs,
+    measurement_plan,
     missing_report_inputs,
     remove_damaged,
 )
 from pipelines.core.paths import figure_data_path
 from pipelines.core.provenance import code_digest  # noqa: E402
-from pipelines.measurement.validation import plan as validation_plan  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).
 CONF = conf_dir(config)

@@ -15,19 +15,43 @@ Compose a config as ``python -m model`` would (:func:`compose`), run it (:func:`
 
 from __future__ import annotations
 
+import importlib
 import logging
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
+if TYPE_CHECKING:
+    import pandas as pd
 
-from .checks import RunCheckError
-from .config import Config
-from .configure import compose, to_config
-from .schema import ConfigError
+    from .checks import RunCheckError
+    from .config import Config
+    from .configure import compose, to_config
+    from .schema import ConfigError
 
 __all__ = ["Config", "ConfigError", "Result", "RunCheckError", "compose", "simulate", "to_config"]
 log = logging.getLogger("model")
+
+# The public names, each imported from its module at its first use: importing one module of the package
+# (the workflow's planning reads model.schema and model.io) does not load numba and the blocks with it.
+_PUBLIC = {
+    "Config": ".config",
+    "ConfigError": ".schema",
+    "RunCheckError": ".checks",
+    "compose": ".configure",
+    "to_config": ".configure",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _PUBLIC:
+        raise AttributeError(f"module 'model' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_PUBLIC[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_PUBLIC])
 
 
 @dataclass(frozen=True)

@@ -334,7 +334,11 @@ def read_yaml(
         if size > max_bytes:
             raise ConfigError(f"{shown}: {size} bytes; expected a {what} of at most {max_bytes // 1024} KiB")
 
-    class UniqueKeys(yaml.SafeLoader):
+    # libyaml's parser where PyYAML has it (ten times the pure-Python one's speed: a no-op call reads
+    # every run's config); the alias check below hooks the composer, which only the pure-Python one runs
+    fast = getattr(yaml, "CSafeLoader", yaml.SafeLoader) if aliases else yaml.SafeLoader
+
+    class UniqueKeys(fast):
         """A key given twice in one mapping is an error: YAML would keep the last value without a word."""
 
         def construct_mapping(self, node, deep=False):

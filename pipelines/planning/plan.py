@@ -173,6 +173,28 @@ def _read(path: str) -> dict[str, Any]:
     return read_yaml(path) or {}
 
 
+def measurement_plan(conf_dir: str, cache: PlanCache | None = None) -> dict[str, dict]:
+    """What the workflow builds of conf/calibration/ and conf/validation/ (pipelines.measurement.validation.plan),
+    kept in the plan cache while conf/'s file names, those files and the code that reads them are unchanged: a
+    call that finds it there imports none of the fitting and replay code (pandas, SciPy)."""
+
+    def compute():
+        from pipelines.measurement.validation import plan
+
+        return plan(conf_dir)
+
+    if cache is None:
+        return compute()
+    from pipelines.core.paths import ROOT
+
+    read = [f for f in conf_files(conf_dir) if os.path.relpath(f, conf_dir).split(os.sep)[0] in MEASUREMENT_CONF]
+    code = [os.path.join(ROOT, "pipelines", "measurement", name) for name in ("validation.py", "calibration.py")]
+    return cache.memo("measurement", "plan", [os.path.abspath(conf_dir) + os.sep, *read, *code], compute)
+
+
+MEASUREMENT_CONF = ("calibration", "validation")  # the folders of conf/ the measurement plan reads
+
+
 def check_scenarios(conf_dir: str) -> None:
     """Every file of conf/scenario/ against the model's schema, as a part of the config it is merged onto.
 

@@ -65,7 +65,7 @@ def table_title(published: dict[str, Any], name: str) -> str:
 
 def study_caption(study: dict[str, Any]) -> str:
     """What a study's figure shows (also its caption in `snakemake --report`)."""
-    from pipelines.reporting.figures import study_layout
+    from pipelines.reporting.layout import study_layout
 
     return study_layout(study["values"], study["mode"]).caption(study["description"])
 

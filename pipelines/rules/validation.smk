@@ -8,7 +8,7 @@
 # A changed data file, format or calibration file reruns the fit and what depends on it (inputs); a
 # changed fit or replay code reruns them too (the code param); nothing else does.
 
-VALIDATION = validation_plan(CONF)
+VALIDATION = measurement_plan(CONF, CACHE)
 CALIBRATIONS = VALIDATION["calibrations"]
 GROUP_FITS = VALIDATION["group_fits"]
 VALIDATIONS = VALIDATION["validations"]
