@@ -12,6 +12,11 @@ fits_groups: true          # conf/validation/groups/module123_2rc.yaml is fitted
 # 0.3C alone barely fixes the cells' resistance: left free it trades against the module cells' OCV
 # shape and comes out 0.52-0.70 of the HPPC's. A log-scale deviation of 1 costs as much as 20 mV rms.
 resistance_prior_mv: 20.0
+# The test gives how its groups differ, not the module's capacity: it came three weeks after the
+# others (4 May 2017 against 10-13 April) and needs 1.9 % less capacity than the 1C and 2C tests
+# deliver, which no fit of it can know. So the groups' capacity scales have the calibrated cell's
+# mean (1); the test's own level is written beside them. capacity_reference: test keeps it.
+capacity_reference: cell
 cutoff_v: 3.0
 # The module files log only the last 20 s of the rest before the discharge (every group flat to 1 mV).
 rest_min_s: 15.0

@@ -14,6 +14,18 @@ battery.spread (group_capacity_scale, group_resistance_scale, group_soc_offset):
 cell-to-cell spread from a fit, not from a seed. With them, the test's pack channel: the pack voltage it
 logs is the groups' sum less an offset and less R I through the string's interconnects
 (model/measured.py), fitted by linear least squares over the same test.
+
+Each scale comes with a 95 % interval from the Jacobian of the fit (the residual's variance, the prior's
+row among them). The grid's residuals are not independent (the model's OCV shape against the cells'
+leaves a smooth error), so the intervals say how well the test pins each scale given its residual, not
+what another test would give.
+
+What one test cannot tell apart: a group's capacity and the module's state on that test's day (its cells
+older, or a rest too short for its voltage to read the SOC it holds). The Leaf modules' 0.3C test, three
+weeks after the others, needs capacities 1.9 % below what the 1C and 2C tests deliver. With
+capacity_reference: cell the groups' scales are divided by their mean, so the module holds the calibrated
+cell's capacity and the test gives only how its groups differ; the test's own level is recorded beside
+them (test_capacity_level). capacity_reference: test keeps the test's level.
 """
 
 from __future__ import annotations
@@ -54,7 +66,7 @@ def fit(v: validation.ValidationSettings, conf_dir: str) -> dict:
         cells_in_series=1,
         thermal=dataclasses.replace(b.thermal, initial_temperature_k=t_init, coolant_temperature_k=t_init),
     )
-    scales, resist, rms = [], [], []
+    scales, resist, rms, capacity_ci, resistance_ci = [], [], [], [], []
     rested = [validation.soc_from_rest(b, x, t_init) for x in test.group_voltage_v[start]]
     offsets = [float(x - np.mean(rested)) for x in rested]  # each group's initial SOC: its rested voltage
     for g in range(test.group_voltage_v.shape[1]):
@@ -81,6 +93,13 @@ def fit(v: validation.ValidationSettings, conf_dir: str) -> dict:
         scales.append(float(r.x[0]))
         resist.append(float(r.x[1]))
         rms.append(1e3 * math.sqrt(float(np.mean(r.fun[:-1] ** 2))))
+        ci = ci95(r, f"{v.data.path}: group A{g + 1}")
+        capacity_ci.append(float(ci[0]))
+        resistance_ci.append(float(ci[1]))
+    level = float(np.mean(scales))
+    if v.capacity_reference == "cell":
+        scales = [x / level for x in scales]
+        capacity_ci = [x / level for x in capacity_ci]
     # the cells' conductance to ambient in the module (packed, not in a chamber's air): the module's
     # replayed mean temperature against its sensors' mean, with the groups as fitted
     conductance, t_rms = math.nan, math.nan
@@ -116,6 +135,10 @@ def fit(v: validation.ValidationSettings, conf_dir: str) -> dict:
         "group_capacity_scale": scales,
         "group_resistance_scale": resist,
         "group_soc_offset": offsets,
+        "group_capacity_scale_ci95": capacity_ci,
+        "group_resistance_scale_ci95": resistance_ci,
+        "capacity_reference": v.capacity_reference,
+        "test_capacity_level": level,
         "residual_rms_mv": rms,
         "coolant_conductance_w_per_k": conductance,
         "temperature_residual_rms_k": t_rms,
@@ -127,8 +150,26 @@ def fit(v: validation.ValidationSettings, conf_dir: str) -> dict:
     }
 
 
+def ci95(r, what: str) -> np.ndarray:
+    """Half-widths of the 95 % intervals of a least_squares result's parameters, from its Jacobian."""
+    n, p = r.fun.size, r.x.size
+    s2 = float(r.fun @ r.fun) / max(n - p, 1)
+    try:
+        cov = np.linalg.inv(r.jac.T @ r.jac) * s2
+    except np.linalg.LinAlgError:
+        raise CalibrationError(f"{what}: singular Jacobian, the test cannot identify the group's scales") from None
+    return 1.96 * np.sqrt(np.clip(np.diag(cov), 0.0, None))
+
+
 def _list(values) -> str:
     return "[" + ", ".join(f"{x:.6f}" for x in values) + "]"
+
+
+def _reference_note(r: dict) -> str:
+    level = f"{r['test_capacity_level']:.6f}"
+    if r["capacity_reference"] == "cell":
+        return f"the scales' mean is the cell's (1); the test's own level was {level}"
+    return f"the scales hold the test's own level (their mean {level})"
 
 
 def groups_yaml(r: dict, validation_path: str) -> str:
@@ -141,6 +182,10 @@ def groups_yaml(r: dict, validation_path: str) -> str:
 # The keys of battery.spread: a pack takes them as its cell-to-cell spread by group. group_soc_offset:
 # each group's initial SOC (its rested voltage on the cell's OCV table) less their mean, in that test;
 # a validation reads each test's own from its rested voltages.
+# 95 % intervals (+-, the Jacobian's; formal, since the grid's residuals are not independent):
+# capacity {_list(r["group_capacity_scale_ci95"])},
+# resistance {_list(r["group_resistance_scale_ci95"])}.
+# capacity_reference: {r["capacity_reference"]}: {_reference_note(r)}
 group_capacity_scale: {_list(r["group_capacity_scale"])}
 group_resistance_scale: {_list(r["group_resistance_scale"])}
 group_soc_offset: {_list(r["group_soc_offset"])}

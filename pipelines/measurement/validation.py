@@ -74,6 +74,13 @@ class ValidationSettings:
         " e (in log of the scale) costs as much as e x this many mV of rms residual; 0 leaves it free",
         ge=0,
     )
+    capacity_reference: str = schema_field(
+        "test",
+        "the level of the group fit's capacity scales: test (the fitted test's own, so it delivers its charge)"
+        " or cell (their mean is the calibrated cell's: the test gives only how the groups differ, since one"
+        " test cannot tell a group's capacity from the module's state on its day)",
+        choices=("test", "cell"),
+    )
 
 
 def load(path: str) -> ValidationSettings:

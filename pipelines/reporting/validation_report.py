@@ -131,7 +131,7 @@ def table(summaries: dict[str, dict], reference: dict) -> tuple[pd.DataFrame, st
             continue
         md.append(
             f"| **ours**: {branches} fitted from the HPPC (`battery.cell={cell.get('cell', module.get('cell'))}`), "
-            "groups from the 0.3C test | "
+            "group differences from the 0.3C test | "
             f"{_fmt(cell.get('voltage_rmse_mv'))} (max {_fmt(cell.get('voltage_max_error_mv'), 0)}) | "
             f"{_fmt(cell.get('temperature_rmse_k'), 2)} | {_fmt(module.get('pack_voltage_rmse_mv'))} | "
             + (f"{min(groups):.0f} to {max(groups):.0f}" if groups else "-")

@@ -1,6 +1,7 @@
 """The group fit (pipelines/measurement/groups.py) on a synthetic module test of known group differences."""
 
 import os
+import pathlib
 import textwrap
 
 import numpy as np
@@ -16,12 +17,11 @@ RESISTANCE = [1.2, 1.0, 0.9, 1.3, 1.0, 1.1]
 SOC = [0.90, 0.95, 0.95, 0.92, 0.95, 0.94]
 
 
-@pytest.fixture(scope="module")
-def synthetic(tmp_path_factory):
-    """A 6S2P module of the fitted cell with known groups, at 19.5 A for 4000 s after a rest, as a Bitrode file."""
+def _synthetic_test(tmp, noise_v: float = 0.0, seed: int = 0):
+    """A 6S2P module of the fitted cell with known groups, at 19.5 A for 4000 s after a rest, as a Bitrode file;
+    noise_v: the rms of white noise on each group's voltage under load (the rest, which sets the SOC, is clean)."""
     import dataclasses
 
-    tmp = tmp_path_factory.mktemp("groups")
     v = validation.load(os.path.join(CONF, "validation", "module_0_3c.yaml"))
     b = validation.battery_config(v, None, CONF)
     b = dataclasses.replace(
@@ -35,13 +35,15 @@ def synthetic(tmp_path_factory):
     t = np.arange(0.0, 4010.0, 10.0)
     current = np.where(t > 20.0, 19.5, 0.0)
     r = replay(b, t, current)
+    noise = np.random.default_rng(seed).standard_normal(r.group_voltage_v.shape) * noise_v * (current > 0)[:, None]
+    group_v = r.group_voltage_v + noise
     header = (
         "Total Time,Step,Current,Voltage,Cell Voltage A1,Cell Voltage A2,Cell Voltage A3,Cell Voltage A4,"
         "Cell Voltage A5,Cell Voltage A6,Temperature A1,Temperature A2,Temperature A3,Mode\n"
     )
     rows = [
         f"{t[k] + 1:.1f},{1 if current[k] == 0 else 2},{-current[k]:.2f},{r.pack_voltage_v[k]:.6f},"
-        + ",".join(f"{g:.6f}" for g in r.group_voltage_v[k])
+        + ",".join(f"{g:.6f}" for g in group_v[k])
         + f",{r.temperature_k[k] - 273.15:.3f}" * 3
         + f",{'REST' if current[k] == 0 else 'DCHG'}\n"
         for k in range(t.size)
@@ -68,6 +70,11 @@ def synthetic(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
+def synthetic(tmp_path_factory):
+    return _synthetic_test(tmp_path_factory.mktemp("groups"))
+
+
+@pytest.fixture(scope="module")
 def fitted(synthetic):
     return groups.fit(synthetic, CONF)
 
@@ -90,3 +97,47 @@ def test_a_resistance_prior_pulls_each_scale_toward_the_hppc_cells_and_not_past_
     moved = np.abs(free) > 0.05
     assert np.all(np.abs(pulled[moved]) < np.abs(free[moved]))
     assert np.all(np.sign(pulled[moved]) == np.sign(free[moved]))
+
+
+def test_with_the_cell_as_capacity_reference_the_scales_keep_their_ratios_and_the_cells_mean(synthetic):
+    import dataclasses
+
+    r = groups.fit(dataclasses.replace(synthetic, capacity_reference="cell"), CONF)
+    assert np.mean(r["group_capacity_scale"]) == pytest.approx(1.0, abs=1e-12)
+    assert r["group_capacity_scale"] == pytest.approx(list(np.array(CAPACITY) / np.mean(CAPACITY)), rel=0.02)
+    assert r["test_capacity_level"] == pytest.approx(np.mean(CAPACITY), rel=0.02)
+    assert r["group_resistance_scale"] == pytest.approx(RESISTANCE, rel=0.02)
+
+
+def test_a_capacity_reference_other_than_test_or_cell_is_refused_naming_the_key(synthetic, tmp_path):
+    from model.schema import ConfigError
+
+    path = tmp_path / "bad.yaml"
+    good = pathlib.Path(synthetic.data.path).with_name("synthetic.yaml").read_text()
+    path.write_text(good + "capacity_reference: day\n")
+    with pytest.raises(ConfigError, match="capacity_reference"):
+        validation.load(str(path))
+
+
+@pytest.fixture(scope="module")
+def noisy_fits(tmp_path_factory):
+    """The group fit of one synthetic test with white noise of 2 mV and of the same draw at 4 mV."""
+    return [
+        groups.fit(_synthetic_test(tmp_path_factory.mktemp(f"noisy{k}"), noise_v=k * 1e-3, seed=7), CONF)
+        for k in (2, 4)
+    ]
+
+
+def test_each_scale_lies_within_twice_its_95_percent_interval_of_the_truth_under_white_noise(noisy_fits):
+    r = noisy_fits[0]
+    for key, truth in (("group_capacity_scale", CAPACITY), ("group_resistance_scale", RESISTANCE)):
+        error = np.abs(np.array(r[key]) - truth)
+        ci = np.array(r[f"{key}_ci95"])
+        assert np.all(ci > 0)
+        assert np.all(error <= 2 * ci), (key, error, ci)
+
+
+def test_the_intervals_grow_in_proportion_to_the_noise(noisy_fits):
+    low, high = noisy_fits
+    for key in ("group_capacity_scale_ci95", "group_resistance_scale_ci95"):
+        assert np.array(high[key]) / np.array(low[key]) == pytest.approx(2.0, rel=0.05)

@@ -7,12 +7,16 @@
 # The keys of battery.spread: a pack takes them as its cell-to-cell spread by group. group_soc_offset:
 # each group's initial SOC (its rested voltage on the cell's OCV table) less their mean, in that test;
 # a validation reads each test's own from its rested voltages.
-group_capacity_scale: [0.974446, 0.986290, 0.987392, 0.981792, 0.985720, 0.974253]
+# 95 % intervals (+-, the Jacobian's; formal, since the grid's residuals are not independent):
+# capacity [0.000347, 0.001050, 0.001096, 0.000527, 0.000756, 0.000786],
+# resistance [0.013819, 0.013076, 0.013287, 0.014450, 0.011281, 0.012093].
+# capacity_reference: cell: the scales' mean is the cell's (1); the test's own level was 0.981649
+group_capacity_scale: [0.992663, 1.004728, 1.005851, 1.000145, 1.004147, 0.992466]
 group_resistance_scale: [0.689780, 0.759914, 0.754129, 0.677185, 0.788776, 0.791789]
 group_soc_offset: [-0.042312, 0.019308, 0.019308, -0.027523, 0.010681, 0.020540]
 # Each cell's conductance to ambient in the module, from its sensors' mean temperature (residual
 # 0.25 K rms): packed cells, not the calibrated cell in a chamber's air.
-coolant_conductance_w_per_k: 0.51563
+coolant_conductance_w_per_k: 0.51497
 # The test's pack channel: the groups' sum less this offset, less this resistance x the current.
 pack_offset_v: 0.059784
 pack_series_resistance_ohm: 0.000887

@@ -7,12 +7,16 @@
 # The keys of battery.spread: a pack takes them as its cell-to-cell spread by group. group_soc_offset:
 # each group's initial SOC (its rested voltage on the cell's OCV table) less their mean, in that test;
 # a validation reads each test's own from its rested voltages.
-group_capacity_scale: [0.971480, 0.983596, 0.984587, 0.978969, 0.983331, 0.972198]
+# 95 % intervals (+-, the Jacobian's; formal, since the grid's residuals are not independent):
+# capacity [0.000318, 0.000990, 0.001028, 0.000486, 0.000724, 0.000765],
+# resistance [0.012054, 0.012114, 0.012294, 0.012662, 0.010395, 0.011331].
+# capacity_reference: cell: the scales' mean is the cell's (1); the test's own level was 0.979027
+group_capacity_scale: [0.992291, 1.004667, 1.005679, 0.999941, 1.004397, 0.993025]
 group_resistance_scale: [0.696293, 0.748371, 0.742343, 0.679859, 0.780276, 0.781568]
 group_soc_offset: [-0.041064, 0.018738, 0.018738, -0.026712, 0.010366, 0.019934]
 # Each cell's conductance to ambient in the module, from its sensors' mean temperature (residual
 # 0.26 K rms): packed cells, not the calibrated cell in a chamber's air.
-coolant_conductance_w_per_k: 0.59088
+coolant_conductance_w_per_k: 0.59079
 # The test's pack channel: the groups' sum less this offset, less this resistance x the current.
 pack_offset_v: 0.059784
 pack_series_resistance_ohm: 0.000887
