@@ -166,10 +166,9 @@ def _list(values) -> str:
 
 
 def _reference_note(r: dict) -> str:
-    level = f"{r['test_capacity_level']:.6f}"
     if r["capacity_reference"] == "cell":
-        return f"the scales' mean is the cell's (1); the test's own level was {level}"
-    return f"the scales hold the test's own level (their mean {level})"
+        return "the scales' mean is the cell's (1); test_capacity_level, the test's own, is not used"
+    return "the scales hold the test's own level, test_capacity_level (their mean)"
 
 
 def groups_yaml(r: dict, validation_path: str) -> str:
@@ -186,6 +185,7 @@ def groups_yaml(r: dict, validation_path: str) -> str:
 # capacity {_list(r["group_capacity_scale_ci95"])},
 # resistance {_list(r["group_resistance_scale_ci95"])}.
 # capacity_reference: {r["capacity_reference"]}: {_reference_note(r)}
+test_capacity_level: {r["test_capacity_level"]:.6f}
 group_capacity_scale: {_list(r["group_capacity_scale"])}
 group_resistance_scale: {_list(r["group_resistance_scale"])}
 group_soc_offset: {_list(r["group_soc_offset"])}

@@ -141,3 +141,14 @@ def test_the_intervals_grow_in_proportion_to_the_noise(noisy_fits):
     low, high = noisy_fits
     for key in ("group_capacity_scale_ci95", "group_resistance_scale_ci95"):
         assert np.array(high[key]) / np.array(low[key]) == pytest.approx(2.0, rel=0.05)
+
+
+def test_the_groups_file_records_the_tests_own_capacity_level_beside_the_scales(synthetic, tmp_path):
+    import dataclasses
+
+    import yaml
+
+    r = groups.fit(dataclasses.replace(synthetic, capacity_reference="cell"), CONF)
+    written = yaml.safe_load(groups.groups_yaml(r, "conf/validation/synthetic.yaml"))
+    assert written["test_capacity_level"] == pytest.approx(np.mean(CAPACITY), rel=0.02)
+    assert np.mean(written["group_capacity_scale"]) == pytest.approx(1.0, abs=1e-6)

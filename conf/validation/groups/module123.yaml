@@ -10,7 +10,8 @@
 # 95 % intervals (+-, the Jacobian's; formal, since the grid's residuals are not independent):
 # capacity [0.000347, 0.001050, 0.001096, 0.000527, 0.000756, 0.000786],
 # resistance [0.013819, 0.013076, 0.013287, 0.014450, 0.011281, 0.012093].
-# capacity_reference: cell: the scales' mean is the cell's (1); the test's own level was 0.981649
+# capacity_reference: cell: the scales' mean is the cell's (1); test_capacity_level, the test's own, is not used
+test_capacity_level: 0.981649
 group_capacity_scale: [0.992663, 1.004728, 1.005851, 1.000145, 1.004147, 0.992466]
 group_resistance_scale: [0.689780, 0.759914, 0.754129, 0.677185, 0.788776, 0.791789]
 group_soc_offset: [-0.042312, 0.019308, 0.019308, -0.027523, 0.010681, 0.020540]

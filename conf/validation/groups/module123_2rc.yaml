@@ -10,7 +10,8 @@
 # 95 % intervals (+-, the Jacobian's; formal, since the grid's residuals are not independent):
 # capacity [0.000318, 0.000990, 0.001028, 0.000486, 0.000724, 0.000765],
 # resistance [0.012054, 0.012114, 0.012294, 0.012662, 0.010395, 0.011331].
-# capacity_reference: cell: the scales' mean is the cell's (1); the test's own level was 0.979027
+# capacity_reference: cell: the scales' mean is the cell's (1); test_capacity_level, the test's own, is not used
+test_capacity_level: 0.979027
 group_capacity_scale: [0.992291, 1.004667, 1.005679, 0.999941, 1.004397, 0.993025]
 group_resistance_scale: [0.696293, 0.748371, 0.742343, 0.679859, 0.780276, 0.781568]
 group_soc_offset: [-0.041064, 0.018738, 0.018738, -0.026712, 0.010366, 0.019934]
