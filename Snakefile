@@ -65,7 +65,6 @@ from pipelines.planning.plan import (
     remove_damaged,
 )
 from pipelines.core.paths import figure_data_path
-from pipelines.core.provenance import code_digest  # noqa: E402
 
 # `--config conf=DIR` runs the same workflow on another config tree (the tests do).
 CONF = conf_dir(config)
@@ -75,8 +74,9 @@ CONF = conf_dir(config)
 # schemas (pipelines/schemas/settings.py): a typo stops the run naming the file, the key and the value.
 # The last call's reads of conf/ and plan of each study, reused while the files they were made from are
 # unchanged: a call that changes nothing composes nothing (.cache/ebaja-plan/, pipelines/planning/cache.py).
-# The main process's only: a job's own Snakemake reads the plan handed to it (Handoff, below).
-CACHE = PlanCache(CONF) if workflow.is_main_process else None
+# A job's own Snakemake reads it and writes nothing: the main process wrote it before any job started,
+# and what it misses (a node that sees another folder) the job reads from conf/ itself.
+CACHE = PlanCache(CONF, read_only=not workflow.is_main_process)
 try:
     PLAN = Plan.load(CONF, validate=workflow.is_main_process, cache=CACHE)
 except StudyError as exc:
@@ -120,7 +120,7 @@ RULE_RESOURCES = PLAN.rule_resources()
 # (Snakemake also reruns a job whose script file is newer than its outputs, its own check for
 # script:; git rewrites a file only when its content changes, so that adds no rerun the digest would not.)
 CODE = {
-    os.path.splitext(name)[0]: (CACHE.code_digest if CACHE else code_digest)(
+    os.path.splitext(name)[0]: CACHE.code_digest(
         os.path.join(ROOT, "pipelines", "scripts", name)
     )
     for name in sorted(os.listdir(os.path.join(ROOT, "pipelines", "scripts")))

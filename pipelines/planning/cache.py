@@ -142,10 +142,12 @@ class PlanCache:
     ``get(study)`` is the plan saved by ``put`` while each file it was made from has the bytes it had then, else
     None; ``why[study, kind]`` says why a file found was not used (damaged, another key, a changed input).
     ``memo`` keeps the other steps of a parse the same way: a study file read (kind ``study``), conf/'s
-    settings and scenarios checked, the rules' code digests."""
+    settings and scenarios checked, the rules' code digests. A job's own Snakemake reads the cache the main
+    process wrote before any job started (``read_only``): a job parses the workflow in a fraction of a second
+    instead of reading conf/ and digesting the code again."""
 
-    def __init__(self, conf_dir: str, folder: str = FOLDER, key: str | None = None):
-        self.conf_dir, self.folder = os.path.abspath(conf_dir), folder
+    def __init__(self, conf_dir: str, folder: str = FOLDER, key: str | None = None, read_only: bool = False):
+        self.conf_dir, self.folder, self.read_only = os.path.abspath(conf_dir), folder, read_only
         self._digests: dict[str, str | None] = {}
         self.why: dict[tuple[str, str], str] = {}
         self.key = (key or self._code_key()).encode()
@@ -240,9 +242,12 @@ class PlanCache:
         return entry["plan"]
 
     def put(self, study: str, plan: dict[str, Any], deps: list[str], kind: str = "plan") -> None:
-        """Keep a study's plan with the digests of the files it was made from (written whole, by a rename)."""
+        """Keep a study's plan with the digests of the files it was made from (written whole, by a rename); a
+        read-only cache (a job's: the main process wrote what it reads) keeps nothing."""
         from model.io import atomic_path
 
+        if self.read_only:
+            return
         entry = {"study": study, "deps": {p: self.digest(p) for p in sorted(set(deps))}, "plan": plan}
         payload = pickle.dumps(entry, protocol=pickle.HIGHEST_PROTOCOL)
         header = b"\n".join([MAGIC, VERSION, self.key, hashlib.sha256(payload).hexdigest().encode()])

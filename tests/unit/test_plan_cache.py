@@ -208,3 +208,22 @@ def test_the_planning_code_key_read_back_equals_a_fresh_one(folder):
     first = plan_cache.PlanCache("conf", folder)
     assert os.listdir(os.path.join(folder, "sources")) == ["planning.pickle"]
     assert plan_cache.PlanCache("conf", folder).key == first.key == plan_cache.code_key("conf").encode()
+
+
+def test_a_read_only_cache_uses_what_is_kept_and_writes_nothing(folder):
+    kept = plan_cache.PlanCache("conf", folder, key="key")
+    kept.memo("measurement", "plan", [], lambda: {"kept": 1})
+    job = plan_cache.PlanCache("conf", folder, key="key", read_only=True)
+    assert job.memo("measurement", "plan", [], lambda: {"computed": 1}) == {"kept": 1}
+    assert job.memo("study", "new", [], lambda: "computed") == "computed"
+    assert not os.path.exists(job.path("new", "study"))
+
+
+def test_the_measurement_plan_is_planned_again_when_a_validation_file_is_added(conf, folder):
+    cache = plan_cache.PlanCache(conf, folder, key="key")
+    first = plan.measurement_plan(conf, cache)
+    src = os.path.join(conf, "validation", "cell_1c.yaml")
+    with open(src) as fh, open(os.path.join(conf, "validation", "cell_1c_again.yaml"), "w") as out:
+        out.write(fh.read())
+    again = plan.measurement_plan(conf, plan_cache.PlanCache(conf, folder, key="key"))
+    assert set(again["validations"]) - set(first["validations"]) == {"cell_1c_again"}
