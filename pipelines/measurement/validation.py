@@ -74,6 +74,13 @@ class ValidationSettings:
         " e (in log of the scale) costs as much as e x this many mV of rms residual; 0 leaves it free",
         ge=0,
     )
+    first_discharge_soc: float | None = schema_field(
+        None,
+        "replay the file's first discharge, which follows no logged rest, from this SOC (where the test's"
+        " protocol left the cell), instead of its rested discharges; unset: the rested ones",
+        ge=0,
+        le=1,
+    )
     capacity_reference: str = schema_field(
         "test",
         "the level of the group fit's capacity scales: test (the fitted test's own, so it delivers its charge)"
@@ -189,6 +196,44 @@ def rested_discharges(test: measured.MeasuredTest, rest_min_s: float) -> list[tu
     return out
 
 
+def discharges(
+    test: measured.MeasuredTest, v: ValidationSettings
+) -> tuple[measured.MeasuredTest, list[tuple[int, int]]]:
+    """The test and the (row before, last row) of each discharge v compares: its rested ones, or with
+    first_discharge_soc its first, behind a rest row put where its current began (one sample interval before
+    its first row: each row's current is the one since the row before), with no voltage (none was logged) and
+    the first row's temperatures (a sample later)."""
+    if v.first_discharge_soc is None:
+        return test, rested_discharges(test, v.rest_min_s)
+    if test.mode[0] != 1:
+        raise ConfigError(
+            f"{v.data.path}: line {test.lines[0]} is not a discharge; expected first_discharge_soc only for a file"
+            " that starts in its first discharge"
+        )
+
+    def before(x, fill):
+        """x behind one row of fill (None: a copy of its first row)."""
+        if x is None:
+            return None
+        first = x[:1] if fill is None else np.full((1, *x.shape[1:]), fill, dtype=x.dtype)
+        return np.concatenate([first, x])
+
+    start_s = test.time_s[0] - (test.time_s[1] - test.time_s[0])
+    padded = dataclasses.replace(
+        test,
+        time_s=np.r_[start_s, test.time_s],
+        current_a=np.r_[0.0, test.current_a],
+        voltage_v=before(test.voltage_v, np.nan),
+        step=before(test.step, test.step[0] - 1),
+        mode=np.r_[0, test.mode],
+        group_voltage_v=before(test.group_voltage_v, np.nan),
+        temperature_k=before(test.temperature_k, None),
+        lines=np.r_[0, test.lines],
+    )
+    first_end = calibration.runs(test)[0][1]  # the first run's end; its last row is first_end in padded
+    return padded, [(0, first_end)]
+
+
 def ocv_table_at(b, temperature_k: float) -> tuple[np.ndarray, np.ndarray]:
     """(SOC breakpoints, OCV) the model's cell has at this temperature: its 2-D table read as the lumped
     model reads it (linear in T, held beyond the range), or its 1-D table when isothermal."""
@@ -207,8 +252,10 @@ def soc_from_rest(b, voltage_v: float, temperature_k: float) -> float:
 
 
 def time_weighted_rmse(t: np.ndarray, err: np.ndarray) -> float:
-    """RMSE of err sampled on the uniform grid t (each sample stands for one grid step)."""
-    return math.sqrt(float(np.mean(np.asarray(err) ** 2)))
+    """RMSE of err sampled on the uniform grid t (each sample stands for one grid step), over the samples
+    where it is known (a grid point before a test's first logged row has no measurement)."""
+    err = np.asarray(err)
+    return math.sqrt(float(np.mean(err[np.isfinite(err)] ** 2)))
 
 
 def replay_discharge(b, test, start: int, end: int, v: ValidationSettings, groups: dict | None, tc=None):
@@ -228,7 +275,9 @@ def replay_discharge(b, test, start: int, end: int, v: ValidationSettings, group
     else:
         t_init, coolant = th.initial_temperature_k, th.coolant_temperature_k
     # the state at the start: each group's SOC from its rested voltage, each test's own (not the fit's)
-    if test.group_voltage_v is not None:
+    if v.first_discharge_soc is not None:
+        socs = [v.first_discharge_soc] * (1 if test.group_voltage_v is None else test.group_voltage_v.shape[1])
+    elif test.group_voltage_v is not None:
         socs = [soc_from_rest(b, vg, t_init) for vg in test.group_voltage_v[start]]
     else:
         socs = [soc_from_rest(b, test.voltage_v[start], t_init)]
@@ -279,7 +328,7 @@ def summarise(runs: list[dict], is_module: bool, has_temperature: bool) -> dict:
     out: dict = {
         "discharges": len(runs),
         "voltage_rmse_mv": 1e3 * float(np.mean(rmse)),
-        "voltage_max_error_mv": 1e3 * max(float(np.max(np.abs(r["model_v"] - r["measured_v"]))) for r in runs),
+        "voltage_max_error_mv": 1e3 * max(float(np.nanmax(np.abs(r["model_v"] - r["measured_v"]))) for r in runs),
         "voltage_rmse_mv_per_discharge": [1e3 * x for x in rmse],
         "capacity_error_ah": float(np.mean([r["q_model_ah"] - r["q_measured_ah"] for r in runs])),
         "measured_capacity_ah": float(np.mean([r["q_measured_ah"] for r in runs])),
@@ -376,7 +425,7 @@ def validate(v: ValidationSettings, conf_dir: str) -> tuple[dict, pd.DataFrame]:
     b = battery_config(v, groups, conf_dir)
     test = read_measured(v.data)
     tc = read_measured(v.thermocouples) if v.thermocouples else None
-    found = rested_discharges(test, v.rest_min_s)
+    test, found = discharges(test, v)
     if not found:
         raise ConfigError(f"{v.data.path}: no discharge after a rest of {v.rest_min_s:g} s to validate against")
     runs = [replay_discharge(b, test, s, e, v, groups, tc) for s, e in found]

@@ -185,3 +185,76 @@ def test_the_report_gives_each_tests_capacity_matched_errors_as_a_diagnostic():
     assert "| `cell` | 1.0016 | 9.3 | 22 | - |" in md
     assert "| `module` | 1.0189 | 40.3 | 112 | 12, 8 |" in md
     assert any("not a validation" in line for line in md)
+
+
+def unrested_cell_test(b, cutoff_v):
+    """A 'measured' test made by the model that starts in its first discharge (20 A from SOC 1), its rest
+    before not logged, as the Leaf cell's 2C and 3C files do."""
+    from model.measured import MeasuredTest
+
+    t = np.arange(0.0, 4000.0, 1.0)
+    current = np.full(t.size, 20.0)
+    r = replay(b, t, current)
+    end = int(np.flatnonzero(r.pack_voltage_v <= cutoff_v)[0])
+    rows = slice(1, end + 1)  # row 0 is the rest before the first step: not logged
+    n = end
+    return MeasuredTest(
+        path="made-by-the-model.csv",
+        time_s=t[rows],
+        current_a=current[rows],
+        voltage_v=r.pack_voltage_v[rows],
+        step=np.full(n, 1),
+        mode=np.full(n, 1),
+        group_voltage_v=None,
+        temperature_k=None,
+        ambient_k=None,
+        lines=np.arange(n) + 1,
+    )
+
+
+def made_settings(**over):
+    return validation.ValidationSettings(
+        name="made",
+        description="made by the model",
+        data=validation.MeasuredFile(path="made-by-the-model.csv", format="none"),
+        cell="flat",
+        thermal="isothermal",
+        arrangement=validation.Arrangement(modules_in_series=1, cells_in_series=1, cells_in_parallel=1),
+        cutoff_v=3.3,
+        rest_min_s=10.0,
+        overrun_s=600.0,
+        **over,
+    )
+
+
+@pytest.fixture
+def sloped_cell(flat_cell):
+    return dataclasses.replace(flat_cell, cell=dataclasses.replace(flat_cell.cell, ocv_v=[3.0, 4.2]), soc_initial=1.0)
+
+
+def test_a_first_discharge_with_no_logged_rest_replays_from_the_given_soc_to_the_tests_own_voltage(sloped_cell):
+    v = made_settings(first_discharge_soc=1.0)
+    test, found = validation.discharges(unrested_cell_test(sloped_cell, v.cutoff_v), v)
+    s = validation.summarise([validation.replay_discharge(sloped_cell, test, *found[0], v, None)], False, False)
+    # the model's own test: no error but the grid point before the first logged row, which is not compared
+    assert found == [(0, test.time_s.size - 1)] and test.time_s[0] == 0.0 and math.isnan(test.voltage_v[0])
+    assert s["voltage_rmse_mv"] < 1e-6 and s["voltage_max_error_mv"] < 1e-6
+    assert abs(s["capacity_error_ah"]) < 1e-9
+
+
+def test_a_first_discharge_with_no_logged_rest_is_not_a_rested_one(sloped_cell):
+    v = made_settings()
+    _, found = validation.discharges(unrested_cell_test(sloped_cell, v.cutoff_v), v)
+    assert found == []
+
+
+def test_first_discharge_soc_on_a_file_that_starts_at_rest_is_refused_naming_the_line(sloped_cell):
+    v = made_settings(first_discharge_soc=1.0)
+    test = sloped_cell_test(sloped_cell, 1.0, v.cutoff_v)
+    with pytest.raises(ConfigError, match=r"made-by-the-model.csv: line 2 is not a discharge.*first_discharge_soc"):
+        validation.discharges(test, v)
+
+
+def test_the_rmse_leaves_out_grid_points_with_no_measurement():
+    t = np.arange(4.0)
+    assert validation.time_weighted_rmse(t, np.array([np.nan, 0.003, -0.003, 0.003])) == pytest.approx(0.003)
