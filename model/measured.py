@@ -26,7 +26,9 @@ formats say):
   the cycler file's t = 0 each peak falls 40 s after its discharge ends (the
   lag of the cell's heat to its surface), and the file's 22043 samples (66129
   s) span the cycler file's 66041 s. The 2C file's five peaks fall 3951 rows
-  apart, its discharges end 11850 s apart: 3.00 s again.
+  apart, its discharges end 11850 s apart: 3.00 s again. The 3C file holds
+  only the test's first hour (1316 rows), one peak, 72 s after the first
+  discharge ends on that clock.
 - Bitrode module CSVs (``bitrode_module``): 17 lines of test metadata, then a
   header row naming the columns (``Total Time``, ``Current``, ``Voltage``,
   ``Cell Voltage A1`` to ``A6``, ``Temperature A1`` to ``A3``, ``Mode``).
