@@ -15,7 +15,7 @@ import pytest
 
 import model
 import model.configure
-from tests.helpers import ROOT, memoised
+from tests.helpers import ROOT, memoised, paper_subset, published_studies
 
 TESTS = pathlib.Path(__file__).resolve().parent
 PARTS = ("unit", "workflow")  # tests/unit/, tests/workflow/: registered as markers in pyproject.toml
@@ -103,17 +103,4 @@ def tiny_conf(tmp_path):
     """A copy of conf/ whose studies are only the four that conf/published.yaml compares with the paper (14
     points) and the baseline those: the paper's rules over a small plan, for the studies a test writes. Its
     Snakefile parse plans them alone, not the paper's twenty studies and two decisions."""
-    from pipelines.repro.check import write_baseline_studies
-
-    target = tmp_path / "conf"
-    shutil.copytree(os.path.join(ROOT, "conf"), target)
-    compared = sorted(set(re.findall(r"^\s*study: (\w+)", (target / "published.yaml").read_text(), re.M)))
-    for path in (target / "study").glob("*.yaml"):
-        if path.stem not in compared:
-            path.unlink()
-    shutil.rmtree(target / "decision")
-    (target / "decision").mkdir()
-    report = target / "report.yaml"
-    report.write_text(re.sub(r"\nrule_figures:\n(?:[ #].*\n)+", "\nrule_figures: {}\n", report.read_text()))
-    write_baseline_studies(str(target), compared)
-    return target
+    return paper_subset(tmp_path / "conf", published_studies())

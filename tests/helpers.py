@@ -8,7 +8,9 @@ import collections.abc
 import copy
 import functools
 import os
+import pathlib
 import re
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -18,6 +20,7 @@ import pytest
 import model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CONFIGS = os.path.join(ROOT, "tests", "configs")  # the tests' own settings of what a copy of conf/ keeps
 
 
 def conf_state(config_dir: str | None) -> tuple:
@@ -142,3 +145,43 @@ def planned_jobs(stdout):
 def batch_jobs(stdout):
     """Batch jobs in a dry run: the wildcard rule and the rules of studies that write files per point."""
     return sum(n for rule, n in planned_jobs(stdout).items() if rule.startswith("simulate_batch"))
+
+
+def published_studies() -> list[str]:
+    """The studies that conf/published.yaml compares with the paper (the reference run among them)."""
+    with open(os.path.join(ROOT, "conf", "published.yaml")) as fh:
+        return sorted(set(re.findall(r"^\s*study: (\w+)", fh.read(), re.M)))
+
+
+def paper_subset(target, studies, duration_s: float | None = None, measured: bool = True):
+    """A copy of conf/ at `target` whose studies are `studies` alone, and the baseline those: no decisions,
+    no rule figures (they are drawn from studies left out); without the validations and the calibrations
+    unless `measured`; every scenario cut to `duration_s` if given. The paper's rules over a small plan."""
+    from pipelines.repro.check import write_baseline_studies
+
+    target = pathlib.Path(target)
+    shutil.copytree(os.path.join(ROOT, "conf"), target)
+    for path in (target / "study").glob("*.yaml"):
+        if path.stem not in studies:
+            path.unlink()
+    shutil.rmtree(target / "decision")
+    (target / "decision").mkdir()
+    if not measured:
+        for folder in ("validation", "calibration"):
+            for path in (target / folder).glob("*.yaml"):
+                path.unlink()
+    if duration_s is not None:
+        for path in (target / "scenario").glob("*.yaml"):
+            path.write_text(re.sub(r"duration_s: [0-9.]+", f"duration_s: {duration_s!r}", path.read_text()))
+    report = target / "report.yaml"
+    report.write_text(re.sub(r"\nrule_figures:\n(?:[ #].*\n)+", "\nrule_figures: {}\n", report.read_text()))
+    write_baseline_studies(str(target), list(studies))
+    return target
+
+
+def short_paper(target):
+    """The short paper of the clean-rebuild tests, at `target`: conf/ as tests/configs/short_paper.yaml keeps it."""
+    from model.schema import read_yaml
+
+    spec = read_yaml(os.path.join(CONFIGS, "short_paper.yaml"))
+    return paper_subset(target, spec["studies"], duration_s=float(spec["duration_s"]), measured=False)

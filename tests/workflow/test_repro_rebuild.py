@@ -3,26 +3,22 @@ byte, a changed value named, and a user's study added, removed and added to the 
 
 import os
 import pathlib
-import re
 import shutil
 
 import pandas as pd
 import pytest
 
 from pipelines.repro import check as repro
-from tests.helpers import ROOT, snakemake
+from tests.helpers import short_paper, snakemake
 
-pytestmark = pytest.mark.project  # clean rebuilds of a short paper, every rule of the DAG
+pytestmark = pytest.mark.project  # clean rebuilds of a short paper, each a few minutes
 
 
 @pytest.fixture
 def short_conf(tmp_path):
-    """conf/ with every scenario cut to 60 s: the same DAG, a few seconds of simulation."""
-    conf = tmp_path / "conf"
-    shutil.copytree(os.path.join(ROOT, "conf"), conf)
-    for path in (conf / "scenario").glob("*.yaml"):
-        path.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", path.read_text()))
-    return conf
+    """The short paper (tests/configs/short_paper.yaml): the reference run and the three studies compared with
+    the paper, every scenario cut to 60 s; the paper's report rules over them, in a minute or two."""
+    return short_paper(tmp_path / "conf")
 
 
 @pytest.mark.slow
@@ -49,23 +45,6 @@ def test_a_clean_rebuild_reproduces_the_accepted_report_and_a_changed_value_is_n
     assert pd.read_csv(tmp_path / "report" / "tables" / "table5.csv").shape[0] == 5
 
 
-@pytest.fixture
-def small_conf(tmp_path):
-    """conf/ with the paper's studies cut to one point each and every scenario to 20 s: the same DAG, quickly."""
-    conf = tmp_path / "conf"
-    shutil.copytree(os.path.join(ROOT, "conf"), conf)
-    for path in (conf / "scenario").glob("*.yaml"):
-        path.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 20.0", path.read_text()))
-    for name, axis in (
-        ("gear_ratio", "motor.gear_ratio: 8"),
-        ("vehicle_mass", "vehicle.mass_kg: 270"),
-        ("battery_config", "battery.modules_in_series: 5"),
-    ):
-        path = conf / "study" / f"{name}.yaml"
-        path.write_text(re.sub(r"axes:\n.*", f"axes:\n  {axis}\n", path.read_text(), flags=re.S))
-    return conf
-
-
 MINE = """description: "A user's own grid"
 scenario: reference
 mode: product
@@ -82,11 +61,11 @@ def snakemake_in(workdir, conf):
 
 
 @pytest.mark.slow
-def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then_added_on_purpose(tmp_path, small_conf):
+def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then_added_on_purpose(tmp_path, short_conf):
     """Two clean builds (accept, accept --add); the user's runs in between are incremental, in the scratch build."""
     from pipelines import clean
 
-    s = repro.Settings.load(str(small_conf), root=str(tmp_path))
+    s = repro.Settings.load(str(short_conf), root=str(tmp_path))
     repro.accept(s, quiet=True)
     baseline, build = tmp_path / "report", pathlib.Path(s.build)
     readme = (baseline / "README.md").read_text()
@@ -94,15 +73,15 @@ def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then
     # a truncated summary (issue 26): the next plain run rebuilds it and what is built from it
     summary = build / "results" / "vehicle_mass" / "summary.parquet"
     summary.write_bytes(summary.read_bytes()[:300])
-    rerun = snakemake(build, conf=small_conf)
+    rerun = snakemake(build, conf=short_conf)
     assert rerun.returncode == 0, rerun.stderr
     assert "removed a damaged output, this call rebuilds it: results/vehicle_mass/summary.parquet" in rerun.stderr
-    assert pd.read_parquet(summary)["vehicle.mass_kg"].tolist() == [270]
+    assert pd.read_parquet(summary)["vehicle.mass_kg"].tolist() == [240, 255, 270, 285, 300]
     assert repro.check(s, rebuild=False).passed
 
     # added: built and reported beside the baseline, which does not move
-    (small_conf / "study" / "mine.yaml").write_text(MINE)
-    snakemake_in(build, small_conf)
+    (short_conf / "study" / "mine.yaml").write_text(MINE)
+    snakemake_in(build, short_conf)
     result = repro.check(s, rebuild=False)
     assert result.passed, repro.summary(result, 8)
     assert [f.name for f in result.findings] == ["study mine"] and result.findings[0].outside
@@ -116,29 +95,29 @@ def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then
 
     # removed: study file deleted, its outputs cleaned; the next run drops it from user_studies.md
     # cleaned while its study file is still there: the next plain run builds it again
-    assert clean.main(["mine", "-d", str(build), "--conf", str(small_conf)]) == 0
-    rerun = snakemake(build, conf=small_conf)
+    assert clean.main(["mine", "-d", str(build), "--conf", str(short_conf)]) == 0
+    rerun = snakemake(build, conf=short_conf)
     assert rerun.returncode == 0, rerun.stderr
     assert "missing under report/README.md, this call rebuilds them: report/tables/study_mine.md" in rerun.stderr
     assert (build / "results" / "mine" / "summary.parquet").exists()
     assert (build / "report" / "figures" / "study_mine.png").exists()
 
-    os.remove(small_conf / "study" / "mine.yaml")
+    os.remove(short_conf / "study" / "mine.yaml")
     for workdir in (tmp_path, build):
-        assert clean.main(["mine", "-d", str(workdir), "--conf", str(small_conf)]) == 0
+        assert clean.main(["mine", "-d", str(workdir), "--conf", str(short_conf)]) == 0
     assert not list(baseline.rglob("study_mine*")) and not (build / "results" / "mine").exists()
-    snakemake_in(build, small_conf)
+    snakemake_in(build, short_conf)
     result = repro.check(s, rebuild=False)
     assert result.passed and result.findings == [], repro.summary(result, 8)
     assert "None: every study" in (build / "report" / "user_studies.md").read_text()
 
     # added to the baseline on purpose: conf/repro.yaml lists it, the manifest covers its files, README has it
-    (small_conf / "study" / "mine.yaml").write_text(MINE)
+    (short_conf / "study" / "mine.yaml").write_text(MINE)
     manifest = repro.accept(s, quiet=True, add=("mine",))
-    assert repro.read_baseline_studies(str(small_conf))[-1] == "mine"
+    assert repro.read_baseline_studies(str(short_conf))[-1] == "mine"
     assert "mine" in manifest["studies"] and "figures/study_mine.png" in manifest["files"]
     assert "### mine: A user's own grid" in (baseline / "README.md").read_text()
     assert "None: every study" in (baseline / "user_studies.md").read_text()
-    s = repro.Settings.load(str(small_conf), root=str(tmp_path))
+    s = repro.Settings.load(str(short_conf), root=str(tmp_path))
     again = repro.check(s, rebuild=False)
     assert again.passed and again.findings == [], repro.summary(again, 8)
