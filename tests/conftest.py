@@ -15,7 +15,7 @@ import pytest
 
 import model
 import model.configure
-from tests.helpers import ROOT, memoised, paper_subset, published_studies
+from tests.helpers import ROOT, memoised, paper_subset, published_studies, snakemake
 
 TESTS = pathlib.Path(__file__).resolve().parent
 PARTS = ("unit", "workflow")  # tests/unit/, tests/workflow/: registered as markers in pyproject.toml
@@ -104,3 +104,21 @@ def tiny_conf(tmp_path):
     points) and the baseline those: the paper's rules over a small plan, for the studies a test writes. Its
     Snakefile parse plans them alone, not the paper's twenty studies and two decisions."""
     return paper_subset(tmp_path / "conf", published_studies())
+
+
+@pytest.fixture(scope="session")
+def paper_plan_cache(tmp_path_factory):
+    """The plan cache of the paper's conf/ (.cache/ebaja-plan/, pipelines/planning/cache.py), made once per test
+    process by a dry run of the whole paper; a function to copy it into a working folder. A test that dry-runs
+    the paper there plans from it, as a second call in a checkout does (the cache is keyed by the files'
+    contents and the planning code), instead of composing every point of the paper again."""
+    work = tmp_path_factory.mktemp("paper_plan")
+    run = snakemake(work, "-n")
+    assert run.returncode == 0, run.stderr
+    cache = work / ".cache"
+
+    def into(workdir):
+        shutil.copytree(cache, pathlib.Path(workdir) / ".cache")
+        return workdir
+
+    return into

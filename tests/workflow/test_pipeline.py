@@ -28,8 +28,8 @@ def conf(tiny_conf):
 
 
 @pytest.mark.project  # the whole paper's DAG
-def test_dry_run_plans_one_simulation_per_batch_covering_every_study_point(tmp_path):
-    run = snakemake(tmp_path / "work", "-n")
+def test_dry_run_plans_one_simulation_per_batch_covering_every_study_point(tmp_path, paper_plan_cache):
+    run = snakemake(paper_plan_cache(tmp_path / "work"), "-n")
     assert run.returncode == 0, run.stderr
     the_plan = plan.Plan.load(os.path.join(ROOT, "conf"))
     reported = the_plan.reported  # in_report: false runs only when named
@@ -43,8 +43,8 @@ def test_dry_run_plans_one_simulation_per_batch_covering_every_study_point(tmp_p
 
 
 @pytest.mark.project  # the whole paper's DAG
-def test_the_workflow_builds_every_table_and_figure_of_the_paper(tmp_path):
-    summary = snakemake(tmp_path / "work", "--summary")
+def test_the_workflow_builds_every_table_and_figure_of_the_paper(tmp_path, paper_plan_cache):
+    summary = snakemake(paper_plan_cache(tmp_path / "work"), "--summary")
     assert summary.returncode == 0, summary.stderr
     paths = set(re.findall(r"^(\S+)\t", summary.stdout, re.M))
     for name in SCOPE_FIGURES:

@@ -10,7 +10,7 @@ from pipelines.repro.check import read_baseline_studies, write_baseline_studies
 from tests.helpers import ROOT, planned_jobs, snakemake
 
 
-@pytest.mark.project  # plans the whole paper's DAG twice
+@pytest.mark.project  # plans the whole paper's DAG
 def test_a_tiny_morris_study_runs_from_its_file_to_its_table(tmp_path):
     conf = tmp_path / "conf"
     shutil.copytree(os.path.join(ROOT, "conf"), conf)
@@ -53,5 +53,8 @@ def test_a_tiny_morris_study_runs_from_its_file_to_its_table(tmp_path):
     # In the report (the default), rule all builds its indices too.
     text = (conf / "study" / "tiny.yaml").read_text().replace("in_report: false\n", "")
     (conf / "study" / "tiny.yaml").write_text(text)
+    # a fresh working folder with the plan cache of the first (pipelines/planning/cache.py: keyed by the files'
+    # contents, so it replans tiny alone), not every study of the paper composed again
+    shutil.copytree(work / ".cache", tmp_path / "fresh" / ".cache")
     jobs = planned_jobs(snakemake(tmp_path / "fresh", "-n", conf=conf).stdout)
     assert jobs["study_report"] == reported + 1 and jobs["sensitivity_report"] == 1

@@ -43,10 +43,14 @@ def on_slurm(workdir, *targets, conf, timeout=1800):
 
 @pytest.fixture
 def short_paper(tmp_path):
-    """conf/ with every scenario cut to 20 s, the sensitivity study to N = 16 (96 runs, one batch), and a
-    tiny study of two batches: the paper's DAG, every rule, in a few minutes on a 2-core node."""
+    """conf/ with every scenario cut to 20 s, the sensitivity study to N = 16 (96 runs, one batch), the
+    validations with one RC branch only, and a tiny study of two batches: the paper's DAG, every rule, in a few
+    minutes on a 2-core node. (The 2-RC validations and their cell's calibration are the same rules again, on
+    another cell file.)"""
     conf = tmp_path / "conf"
     shutil.copytree(os.path.join(ROOT, "conf"), conf)
+    for path in [*(conf / "validation").glob("*_2rc.yaml"), *(conf / "calibration").glob("*_2rc.yaml")]:
+        path.unlink()
     for path in (conf / "scenario").glob("*.yaml"):
         path.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 20.0", path.read_text()))
     sensitivity = conf / "study" / "sensitivity_vehicle.yaml"

@@ -17,8 +17,8 @@ def conf(tmp_path):
 
 
 @pytest.mark.project  # the whole paper's DAG
-def test_the_paper_rebuild_plans_the_soc_estimation_studies_and_their_rule_figure(tmp_path):
-    dry = snakemake(tmp_path / "work", "-n")
+def test_the_paper_rebuild_plans_the_soc_estimation_studies_and_their_rule_figure(tmp_path, paper_plan_cache):
+    dry = snakemake(paper_plan_cache(tmp_path / "work"), "-n")
     assert dry.returncode == 0, dry.stderr
     jobs = planned_jobs(dry.stdout)
     assert jobs["soc_estimation_figure"] == jobs["simulate_batch_soc_estimation_trace_all"] == 1
