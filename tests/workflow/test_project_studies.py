@@ -1,19 +1,20 @@
 """The project's own studies (conf/study/), loaded as the workflow loads them: every point of every study
-composed and checked, the 768 points of the example Sobol' study included (about 20 s), so once per module."""
+composed and checked, the 768 points of the example Sobol' study included, so once per module."""
 
 import os
 
 import pytest
 
-from pipelines.studies import reader
-from tests.helpers import ROOT
+from tests.helpers import ROOT, load_studies
 
 pytestmark = pytest.mark.project  # every point of every study of the paper
 
 
 @pytest.fixture(scope="module")
 def project_studies():
-    loaded, _ = reader.load(os.path.join(ROOT, "conf"))
+    # each point resolved and checked as pipelines.studies.reader.load does (a bad one raises its StudyError);
+    # its YAML text, which these tests do not read, is not written (0.2 s a point: 250 s of the 270 s it took)
+    loaded, _ = load_studies(os.path.join(ROOT, "conf"))
     return loaded
 
 
