@@ -19,14 +19,14 @@ import model
 from model import events
 
 CASES = (
-    ["surface=loose_gravel", "motor.gear_ratio=5"],
-    ["surface=loose_gravel", "motor.gear_ratio=11"],
-    ["surface=dry_asphalt", "motor.gear_ratio=6.5"],
-    ["surface=dry_asphalt", "motor.gear_ratio=12"],
-    ["surface=mud", "motor.gear_ratio=8"],
-    ["surface=snow", "motor.gear_ratio=8"],
-    ["surface=sand", "motor.gear_ratio=10"],
-    ["surface=wet_asphalt", "motor.gear_ratio=14"],
+    ["surface=loose_gravel", "driveline.gear_ratio=5"],
+    ["surface=loose_gravel", "driveline.gear_ratio=11"],
+    ["surface=dry_asphalt", "driveline.gear_ratio=6.5"],
+    ["surface=dry_asphalt", "driveline.gear_ratio=12"],
+    ["surface=mud", "driveline.gear_ratio=8"],
+    ["surface=snow", "driveline.gear_ratio=8"],
+    ["surface=sand", "driveline.gear_ratio=10"],
+    ["surface=wet_asphalt", "driveline.gear_ratio=14"],
 )
 
 

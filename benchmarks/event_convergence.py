@@ -26,7 +26,10 @@ from model import analytics, events
 from model.timeloop import run
 
 CASES = (
-    ("acceleration", ["scenario=acceleration", "surface=wet_asphalt", "motor=pmsm_8p4kw_map", "motor.gear_ratio=6.5"]),
+    (
+        "acceleration",
+        ["scenario=acceleration", "surface=wet_asphalt", "motor=pmsm_8p4kw_map", "driveline.gear_ratio=6.5"],
+    ),
     ("acceleration", ["scenario=acceleration", "surface=dry_dirt"]),
     ("acceleration", ["scenario=acceleration", "surface=ice"]),
     ("hill_climb", ["scenario=hill_climb", "surface=dry_dirt"]),

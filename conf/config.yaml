@@ -5,6 +5,7 @@ defaults:
   - vehicle: ebaja_atv
   - surface: paper          # what the tyres roll on: Table 3's rolling resistance, Simscape's dry tarmac
   - tyre: rigid             # rigid: no slip, as the paper's numbers are reproduced; magic_formula: slip and grip
+  - driveline: reduction_8to1 # the gear between motor and wheels, its efficiency, the torque loop's lag
   - motor: pmsm_8p4kw
   - driver: pid
   - battery: pack_5x4s16p

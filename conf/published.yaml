@@ -91,7 +91,7 @@ tables:
   table4:
     title: "Table 4. Gear ratio parametric analysis"
     study: gear_ratio
-    axis: motor.gear_ratio
+    axis: driveline.gear_ratio
     axis_label: "G_r"
     columns:
       - column: tractive_force_max_n
@@ -240,7 +240,7 @@ table3:
     - {parameter: battery.nominalVoltage, base: 48, paper: 72, unit: V, ours: pack_voltage_nominal_v}
     - {parameter: battery.inResistance, base: 0.005, paper: 0.05, unit: ohm, ours: battery.wiring_resistance_ohm}
     - {parameter: battery.capacity, base: 110, paper: 80, unit: Ah, ours: pack_capacity_ah}
-    - {parameter: motor.gear, base: 12, paper: 8, unit: "-", ours: motor.gear_ratio}
+    - {parameter: motor.gear, base: 12, paper: 8, unit: "-", ours: driveline.gear_ratio}
     - {parameter: motor.maxTorque, base: 35, paper: 79.22, unit: Nm, ours: motor.torque_max_nm}
     - {parameter: motor.maxPower, base: 6000, paper: 8400, unit: W, ours: motor.power_max_w}
     - {parameter: motor.overallEfficiency, base: 1.0, paper: 0.92, unit: "-", ours: motor.efficiency}

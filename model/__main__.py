@@ -19,6 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 from . import ConfigError, RunCheckError, columns, simulate
 from .analytics import objective_value
 from .config import register
+from .configure import refuse_moved
 from .io import write_json, write_parquet
 from .schema import check_encoding
 
@@ -122,6 +123,7 @@ if __name__ == "__main__":
         sys.exit(0)
     register()
     try:
+        refuse_moved(a for a in sys.argv[1:] if not a.startswith("-"))  # before Hydra's "Could not override"
         check_encoding(CONF_DIR)  # Hydra reads conf/ itself, and its UnicodeDecodeError names no file
     except ConfigError as exc:
         sys.exit(f"invalid configuration: {exc}")

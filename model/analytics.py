@@ -11,7 +11,7 @@ import difflib
 import numpy as np
 import pandas as pd
 
-from . import battery, columns, estimator, events, motor, tyre, vehicle
+from . import battery, columns, driveline, estimator, events, motor, tyre, vehicle
 from .config import Config
 from .schema import ConfigError
 from .timeloop import RawRun
@@ -28,11 +28,11 @@ ENERGY_FLOOR_J = 1.0
 
 def top_speed_mps(c: Config, grade_deg: float = 0.0) -> float:
     """Steady-state top speed from the motor envelope (Eq. 7, speed limit) through the gear."""
-    vp, mp = vehicle.params(c.vehicle, c.surface, c.battery), motor.params(c.motor)
+    vp, dl, mp = vehicle.params(c.vehicle, c.surface, c.battery), driveline.params(c.driveline), motor.params(c.motor)
 
     def envelope(v):
-        omega = vehicle.motor_speed(v, mp.gear_ratio, vp)
-        return vehicle.tractive_force(motor.torque_limit_motoring(omega, mp), mp.gear_ratio, vp)
+        omega = driveline.motor_speed(v, dl, vp.wheel_radius_m)
+        return driveline.tractive_force(motor.torque_limit_motoring(omega, mp), dl, vp.wheel_radius_m)
 
     return vehicle.top_speed_mps(envelope, vp, np.deg2rad(grade_deg))
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import vehicle
+from . import driveline
 from .config import Config
 from .units import KMH_PER_MPS, RAD_S_PER_RPM
 
@@ -22,7 +22,7 @@ class RunCheckError(RuntimeError):
 
 def speed_limit_mps(c: Config) -> float:
     """The vehicle speed at which the motor reaches its speed limit, through the gear."""
-    return c.motor.speed_max_rpm * RAD_S_PER_RPM * c.vehicle.tire_radius_m / c.motor.gear_ratio
+    return c.motor.speed_max_rpm * RAD_S_PER_RPM * c.vehicle.tire_radius_m / c.driveline.gear_ratio
 
 
 def problems(c: Config, signals: dict[str, np.ndarray], summary: dict[str, float]) -> list[str]:
@@ -40,13 +40,13 @@ def problems(c: Config, signals: dict[str, np.ndarray], summary: dict[str, float
     # over each output interval: a lower bound of the peak, enough to catch the unphysical
     a_max = float(np.max(np.abs(np.diff(v)) / np.diff(signals["time_s"]))) if v.size > 1 else 0.0
     if not a_max <= k.acceleration_max_m_s2:
-        f_wheel = vehicle.tractive_force(
-            c.motor.torque_max_nm, c.motor.gear_ratio, vehicle.params(c.vehicle, c.surface, c.battery)
+        f_wheel = driveline.tractive_force(
+            c.motor.torque_max_nm, driveline.params(c.driveline), c.vehicle.tire_radius_m
         )
         out.append(
             f"the vehicle accelerated at {a_max:.3g} m/s^2, beyond sim.checks.acceleration_max_m_s2="
             f"{k.acceleration_max_m_s2}: the motor's wheel force {f_wheel:.4g} N (motor.torque_max_nm="
-            f"{c.motor.torque_max_nm} x motor.gear_ratio={c.motor.gear_ratio} / vehicle.tire_radius_m="
+            f"{c.motor.torque_max_nm} x driveline.gear_ratio={c.driveline.gear_ratio} / vehicle.tire_radius_m="
             f"{c.vehicle.tire_radius_m}) on vehicle.mass_kg={c.vehicle.mass_kg} is not a physical vehicle; "
             f"check those values (the defaults 79.22 Nm, 8, 0.3 m, 270 kg run)"
         )
@@ -55,8 +55,8 @@ def problems(c: Config, signals: dict[str, np.ndarray], summary: dict[str, float
     if not v_max <= v_cap * (1.0 + k.overspeed_max):
         out.append(
             f"the vehicle reached {KMH_PER_MPS * v_max:.4g} km/h, beyond the {KMH_PER_MPS * v_cap:.4g} km/h "
-            "at which the motor "
-            f"reaches motor.speed_max_rpm={c.motor.speed_max_rpm} through motor.gear_ratio={c.motor.gear_ratio} "
+            f"at which the motor reaches motor.speed_max_rpm={c.motor.speed_max_rpm} through "
+            f"driveline.gear_ratio={c.driveline.gear_ratio} "
             f"(sim.checks.overspeed_max={k.overspeed_max}); likely causes: a gear ratio out of range, or a "
             f"downhill grade that driver.brake_force_max_n={c.driver.brake_force_max_n} cannot hold"
         )

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from . import analytics, motor, vehicle
+from . import analytics, driveline, motor, vehicle
 from .config import Config
 from .units import KMH_PER_MPS, WH_PER_KWH
 
@@ -31,7 +31,9 @@ def pack_capacity_nominal_ah(c: Config) -> float:
 def figures(c: Config) -> dict[str, float]:
     """Every analytic figure of a configuration, keyed as in the study summaries."""
     vp, mp = vehicle.params(c.vehicle, c.surface, c.battery), motor.params(c.motor)
-    tractive = vehicle.tractive_force(c.motor.torque_max_nm, c.motor.gear_ratio, vp)  # Eq. (2)
+    tractive = driveline.tractive_force(
+        c.motor.torque_max_nm, driveline.params(c.driveline), vp.wheel_radius_m
+    )  # Eq. (2)
     hill = vehicle.grade_force(math.radians(HILL_GRADE_DEG), vp)  # Eq. (5)
     v_nom = pack_voltage_nominal_v(c)
     q_ah = pack_capacity_nominal_ah(c)

@@ -81,7 +81,6 @@ class VehicleConfig:
         "head wind v_w, Eq. (3)", ge=-50.0, le=50.0, why="a storm blows 25 m/s, a hurricane's gusts 50"
     )
     gravity_m_s2: float = required("g", gt=0, le=30.0, why="9.78 to 9.83 on Earth; past 3 g it is a typo")
-    transmission_efficiency: float = required("eta_t, Eq. (2)", gt=0, le=1)
     wheelbase_m: float = required(
         "front to rear axle (load transfer, tyre=magic_formula)",
         ge=0.3,
@@ -201,13 +200,24 @@ class RatedPointConfig:
 
 
 @dataclass
-class MotorConfig:
-    """What every motor has: its envelope, lag and gear. Its losses are an option with a schema each (below)."""
+class DrivelineConfig:
+    """Between the motor's shaft and the driven wheels: the gear, its efficiency, the lag of the torque loop."""
 
-    name: str = required("label of this motor parameter set")
+    name: str = required("label of this driveline")
     gear_ratio: float = required(
         "G_r, Eq. (2) and (6)", gt=0, le=50.0, why="single reductions are 3 to 15, two stages up to 30"
     )
+    gear_efficiency: float = required("eta_t, Eq. (2)", gt=0, le=1)
+    torque_time_constant_s: float = required(
+        "first-order lag of the torque loop", ge=0, le=1.0, why="a drive's torque loop settles in milliseconds"
+    )
+
+
+@dataclass
+class MotorConfig:
+    """What every motor has: its envelope. Its losses are an option with a schema each (below)."""
+
+    name: str = required("label of this motor parameter set")
     torque_max_nm: float = required(
         "tau_max, Eq. (7)", gt=0, le=5000.0, why="a light vehicle's motor gives 20 to 500 N m"
     )
@@ -230,9 +240,6 @@ class MotorConfig:
         ge=0,
         le=1.0,
         why="a small PMSM 0.001 to 0.01 kg m2, a 100 kW car motor 0.05",
-    )
-    torque_time_constant_s: float = required(
-        "first-order lag of the torque loop", ge=0, le=1.0, why="a drive's torque loop settles in milliseconds"
     )
     loss_model: str = required(
         "constant | rated_point | map: which option's schema the file uses", choices=("constant", "rated_point", "map")
@@ -282,6 +289,15 @@ class MapMotorConfig(MotorConfig):
         choices=("map",),
     )
     map: MotorMapConfig = required("the loss table over the envelope, motoring and generating")
+
+
+# Keys that another block owns now: a config, override or study that still names one is refused naming
+# its key now (model/configure.py, refuse_moved), not left to fail as an unknown key.
+MOVED: dict[str, str] = {
+    "motor.gear_ratio": "driveline.gear_ratio",
+    "motor.torque_time_constant_s": "driveline.torque_time_constant_s",
+    "vehicle.transmission_efficiency": "driveline.gear_efficiency",
+}
 
 
 # A group with options: the discriminating key and the schema of each option. A file of
@@ -906,6 +922,7 @@ class Config:
     vehicle: VehicleConfig = field(default_factory=VehicleConfig)
     surface: SurfaceConfig = field(default_factory=SurfaceConfig)
     tyre: TyreConfig = field(default_factory=TyreConfig)
+    driveline: DrivelineConfig = field(default_factory=DrivelineConfig)
     motor: MotorConfig = field(default_factory=MotorConfig)
     driver: DriverConfig = field(default_factory=DriverConfig)
     battery: BatteryConfig = field(default_factory=BatteryConfig)

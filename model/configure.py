@@ -20,6 +20,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict
 
 from . import driver, motor_map, sensors, vehicle
 from .config import (
+    MOVED,
     OPTIONS,
     BatteryConfig,
     BreakpointsCycleConfig,
@@ -36,6 +37,44 @@ from .schema import ConfigError, check_bounds, refuse_unknown_keys
 from .schema import check as _walk
 
 log = logging.getLogger("model")
+
+
+def moved(key: str, shown: str | None = None, value: str | None = None) -> ConfigError | None:
+    """The error for a key that another block owns now (model/config.py MOVED), naming its key now; else None.
+    shown: what set it, as the user wrote it (an override, a file and key), named first; value: the value given."""
+    new = MOVED.get(key)
+    if new is None:
+        return None
+    group = new.partition(".")[0]
+    given, expected = (key, new) if value is None else (f"{key}={value}", f"{new}={value}")
+    return ConfigError(
+        f"{shown or given}: {key} is no longer a key of {key.partition('.')[0]}; the {group} block "
+        f"(conf/{group}/) holds it now: expected {expected}"
+    )
+
+
+def override_key(override: str) -> str:
+    """The dotted key of a Hydra override (``+motor.gear_ratio=9``, ``~vehicle.mass_kg``)."""
+    return override.lstrip("+~").partition("=")[0].strip()
+
+
+def refuse_moved(overrides: Iterable[str]) -> None:
+    """Overrides that name a key another block owns now are refused, naming the key now, before Hydra
+    composes (whose own error would only say the key is not in the config)."""
+    for override in overrides:
+        value = override.partition("=")[2] if "=" in override else None
+        error = moved(override_key(override), f"override {override}", value)
+        if error is not None:
+            raise error
+
+
+def _refuse_moved_in(cfg: DictConfig) -> None:
+    """A plain config (a dict, a DictConfig not composed by Hydra) that sets a key another block owns now."""
+    for key in MOVED:
+        group, _, name = key.partition(".")
+        node = cfg.get(group) if isinstance(cfg, DictConfig) else None
+        if isinstance(node, DictConfig) and name in node:
+            raise moved(key, value=str(node[name]))
 
 
 def _increasing(values: list[float], key: str) -> None:
@@ -399,6 +438,7 @@ def to_config(cfg: Any) -> Config:
         raise ConfigError(f"config: expected a Hydra DictConfig, dict or Config, got {type(cfg).__name__}")
     from omegaconf.errors import MissingMandatoryValue
 
+    _refuse_moved_in(cfg)
     refuse_unknown_keys(cfg, Config)
     try:
         # A config that Hydra composed on the schema is typed already; merging
@@ -432,11 +472,16 @@ def _unknown_group_key(exc: Exception, config_dir: str) -> ConfigError | None:
     if not isinstance(cause, ConfigKeyError) or where is None or not dataclasses.is_dataclass(schema):
         return None
     key = str(cause.full_key or cause.key)
+    path = os.path.join(config_dir, where.group(1) + ".yaml")
+    shown = shown_path(path) if os.path.isfile(path) else where.group(1)
+    group = where.group(1).split("/")[0]
+    full = key if key.startswith(group + ".") else f"{group}.{key}"
+    relocated = moved(full, f"{shown}: {full}")
+    if relocated is not None:
+        return relocated
     section, _, name = key.rpartition(".")
     known = sorted(f.name for f in dataclasses.fields(schema))
     close = difflib.get_close_matches(name, known, n=1)
-    path = os.path.join(config_dir, where.group(1) + ".yaml")
-    shown = shown_path(path) if os.path.isfile(path) else where.group(1)
     prefix = section + "." if section else ""
     return ConfigError(
         f"{shown}: {key}: not a config key"
@@ -492,6 +537,7 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
 
     from .schema import check_encoding
 
+    refuse_moved(overrides or ())
     register()
     config_dir = config_dir or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
     if GlobalHydra.instance().is_initialized():

@@ -22,7 +22,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import motor, tyre, vehicle
+from . import driveline, motor, tyre, vehicle
 from .columns import distance_key
 from .config import Config
 
@@ -43,7 +43,9 @@ def wheel_force_max_n(c: Config, grade_rad: float = 0.0, accel_m_s2: float = 0.0
     """The largest forward push at the tyres from standstill: the motor's peak torque through the gear,
     or, with Magic Formula tyres, the driven axle's peak grip if that is less."""
     vp, mp = vehicle.params(c.vehicle, c.surface, c.battery), motor.params(c.motor)
-    drive = vehicle.tractive_force(motor.torque_limit_motoring(0.0, mp), mp.gear_ratio, vp)
+    drive = driveline.tractive_force(
+        motor.torque_limit_motoring(0.0, mp), driveline.params(c.driveline), vp.wheel_radius_m
+    )
     tyre_p = tyre.params(c)
     if tyre_p.model == tyre.MODEL_RIGID:
         return drive

@@ -37,7 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import motor, track, tyre, vehicle
+from . import driveline, motor, track, tyre, vehicle
 from .config import Config, TrackCycleConfig
 from .cycle import DriveCycle, _laps
 from .jit import kernel
@@ -90,9 +90,10 @@ class LapProfile:
         return np.interp(s, self.track.distance_m, self.track.curvature_per_m)
 
 
-def _plan(c: Config) -> tuple[_Plan, vehicle.VehicleParams, motor.MotorParams]:
+def _plan(c: Config) -> tuple[_Plan, vehicle.VehicleParams, driveline.DrivelineParams, motor.MotorParams]:
     cy, v = c.cycle, c.vehicle
     vp = vehicle.params(v, c.surface, c.battery)
+    dl = driveline.params(c.driveline)
     mp = motor.params(c.motor)
     tp = tyre.params(c)
     inertia = tp.inertia_kg_m2 + tp.undriven_inertia_kg_m2
@@ -108,9 +109,9 @@ def _plan(c: Config) -> tuple[_Plan, vehicle.VehicleParams, motor.MotorParams]:
         brake_force_max_n=c.driver.brake_force_max_n,
         regen_fraction=c.driver.regen_fraction,
         drive_share=cy.drive_share,
-        top_speed_mps=mp.speed_max_rad_s * vp.wheel_radius_m / mp.gear_ratio,
+        top_speed_mps=mp.speed_max_rad_s * vp.wheel_radius_m / dl.gear_ratio,
     )
-    return plan, vp, mp
+    return plan, vp, dl, mp
 
 
 @kernel
@@ -178,7 +179,7 @@ def _grip_limit(kappa, grade, p, vp):
 
 def grip_limit_mps(c: Config, tr: track.Track) -> np.ndarray:
     """At each point of tr, the fastest steady speed whose lateral force and road load c's tyres carry."""
-    p, vp, _ = _plan(c)
+    p, vp, _, _ = _plan(c)
     return _grip_limit(tr.curvature_per_m, tr.grade_rad, p, vp)
 
 
@@ -199,7 +200,7 @@ def _slip(force_share, tp):
 
 
 @kernel
-def _accel_max(v, kappa, grade, p, vp, mp, tp):
+def _accel_max(v, kappa, grade, p, vp, dl, mp, tp):
     """The largest acceleration at speed v: the motor's envelope or the grip left, less the road load.
 
     The motor turns at the driven wheels' speed, which the tyres' slip puts above the vehicle's: near the
@@ -212,8 +213,8 @@ def _accel_max(v, kappa, grade, p, vp, mp, tp):
         grip, free_ok = _traction(v, kappa, grade, a, p)
         driven = _driven_load(grade, a, p)
         slip = _slip(min(drive, grip) / (tp.d * driven) if drive > 0.0 and driven > 0.0 else 0.0, tp)
-        omega = v * (1.0 + slip) * mp.gear_ratio / vp.wheel_radius_m
-        drive = p.drive_share * vehicle.tractive_force(motor.torque_limit_motoring(omega, mp), mp.gear_ratio, vp)
+        omega = driveline.motor_speed(v * (1.0 + slip), dl, vp.wheel_radius_m)
+        drive = p.drive_share * driveline.tractive_force(motor.torque_limit_motoring(omega, mp), dl, vp.wheel_radius_m)
         a_next = (min(drive, grip) - load) / p.mass_eff_kg
         if not free_ok and a_next > a:  # the free axle is full: no more load off it
             break
@@ -236,45 +237,45 @@ def _driven_load(grade, accel, p):
 
 
 @kernel
-def _decel_max(v, kappa, grade, p, vp, mp):
+def _decel_max(v, kappa, grade, p, vp, dl, mp):
     """The largest deceleration at speed v: the four tyres' grip left by the lateral force, at most what the
     brakes give (friction and regeneration), plus the road load."""
     weight = p.mass_kg * p.gravity * math.cos(grade)
     lateral = p.mass_kg * v * v * abs(kappa)
     grip = math.sqrt(max((p.mu * weight) ** 2 - lateral * lateral, 0.0))
-    omega = v * mp.gear_ratio / vp.wheel_radius_m
-    regen = motor.torque_limit_generating(omega, mp) * mp.gear_ratio / (vp.eta_transmission * vp.wheel_radius_m)
+    omega = driveline.motor_speed(v, dl, vp.wheel_radius_m)
+    regen = motor.torque_limit_generating(omega, mp) * dl.gear_ratio / (dl.efficiency * vp.wheel_radius_m)
     brakes = p.brake_force_max_n + p.regen_fraction * regen
     return (min(grip, brakes) + _road_load(v, grade, vp)) / p.mass_eff_kg
 
 
 @kernel
-def _forward(v0, cap, kappa, grade, ds, p, vp, mp, tp):
+def _forward(v0, cap, kappa, grade, ds, p, vp, dl, mp, tp):
     """Accelerating as hard as the vehicle can, under cap; the acceleration at the step's middle (second
     order in ds)."""
     out = np.empty_like(cap)
     out[0] = min(v0, cap[0])
     for i in range(cap.size - 1):
         v = out[i]
-        a = _accel_max(v, kappa[i], grade[i], p, vp, mp, tp)
+        a = _accel_max(v, kappa[i], grade[i], p, vp, dl, mp, tp)
         # at the step's middle speed, never above the grip limit of either end: at the limit the ellipse
         # is full, and a speed past it would read as a deceleration the vehicle need not make
         v_mid = min(math.sqrt(max(v * v + a * ds, 0.0)), cap[i], cap[i + 1])
-        a = _accel_max(v_mid, 0.5 * (kappa[i] + kappa[i + 1]), 0.5 * (grade[i] + grade[i + 1]), p, vp, mp, tp)
+        a = _accel_max(v_mid, 0.5 * (kappa[i] + kappa[i + 1]), 0.5 * (grade[i] + grade[i + 1]), p, vp, dl, mp, tp)
         out[i + 1] = min(math.sqrt(max(v * v + 2.0 * a * ds, 0.0)), cap[i + 1])
     return out
 
 
 @kernel
-def _backward(v_end, cap, kappa, grade, ds, p, vp, mp):
+def _backward(v_end, cap, kappa, grade, ds, p, vp, dl, mp):
     """Braking as hard as the vehicle can, under cap, from the end back."""
     out = np.empty_like(cap)
     out[-1] = min(v_end, cap[-1])
     for i in range(cap.size - 1, 0, -1):
         v = out[i]
-        b = _decel_max(v, kappa[i], grade[i], p, vp, mp)
+        b = _decel_max(v, kappa[i], grade[i], p, vp, dl, mp)
         v_mid = min(math.sqrt(v * v + b * ds), cap[i], cap[i - 1])
-        b = _decel_max(v_mid, 0.5 * (kappa[i] + kappa[i - 1]), 0.5 * (grade[i] + grade[i - 1]), p, vp, mp)
+        b = _decel_max(v_mid, 0.5 * (kappa[i] + kappa[i - 1]), 0.5 * (grade[i] + grade[i - 1]), p, vp, dl, mp)
         out[i - 1] = min(math.sqrt(v * v + 2.0 * b * ds), cap[i - 1])
     return out
 
@@ -291,15 +292,15 @@ def profile(c: Config) -> LapProfile:
     if not isinstance(cy, TrackCycleConfig):
         raise ConfigError(f"cycle.source={cy.source!r}: expected track for a lap profile")
     tr = track.load(cy.track)
-    p, vp, mp = _plan(c)
+    p, vp, dl, mp = _plan(c)
     tp = tyre.params(c)
     limit = _grip_limit(tr.curvature_per_m, tr.grade_rad, p, vp)
     n = tr.distance_m.size - 1
     ds = tr.length_m / n
     k = int(np.argmin(limit[:-1]))  # the slowest point: the profile there is its grip limit
     cap, kappa, grade = _twice(limit, k), _twice(tr.curvature_per_m, k), _twice(tr.grade_rad, k)
-    fwd = _forward(cap[0], cap, kappa, grade, ds, p, vp, mp, tp)[n:]
-    bwd = _backward(cap[-1], cap, kappa, grade, ds, p, vp, mp)[: n + 1]
+    fwd = _forward(cap[0], cap, kappa, grade, ds, p, vp, dl, mp, tp)[n:]
+    bwd = _backward(cap[-1], cap, kappa, grade, ds, p, vp, dl, mp)[: n + 1]
     lap = np.minimum(fwd, bwd)
     flying = np.roll(lap[:-1], k)
     flying = np.append(flying, flying[0])
@@ -311,7 +312,7 @@ def profile(c: Config) -> LapProfile:
             f"(grade {math.degrees(tr.grade_rad[i]):.1f} deg): its motor and tyres on surface {c.surface.name} "
             "cannot keep it moving there; expected a course it can drive"
         )
-    standing = _forward(0.0, flying, tr.curvature_per_m, tr.grade_rad, ds, p, vp, mp, tp)
+    standing = _forward(0.0, flying, tr.curvature_per_m, tr.grade_rad, ds, p, vp, dl, mp, tp)
     return LapProfile(tr, limit, flying, standing)
 
 

@@ -1,4 +1,4 @@
-"""Motor and drive: torque-speed envelope, Eq. (7), torque lag and losses.
+"""Motor and drive: torque-speed envelope, Eq. (7), and losses (the gear and the torque lag: model/driveline.py).
 
 Three loss models:
 
@@ -41,13 +41,11 @@ _NO_TABLE = np.zeros((2, 2))
 
 
 class MotorParams(NamedTuple):
-    gear_ratio: float
     torque_max_nm: float
     power_max_w: float  # mechanical
     speed_max_rad_s: float
     speed_band_rad_s: float  # torque tapers to zero over this band below speed_max
     regen_power_max_w: float  # mechanical
-    lag_s: float
     loss_kind: int
     efficiency: float  # constant model
     k_copper_w_per_nm2: float
@@ -75,13 +73,11 @@ def params(c: MotorConfig) -> MotorParams:
         k_fe = r.iron_loss_fraction * loss / w**2
         k_cu = max(0.0, 1.0 - r.fixed_loss_fraction - r.iron_loss_fraction) * loss / r.torque_nm**2
     return MotorParams(
-        gear_ratio=c.gear_ratio,
         torque_max_nm=c.torque_max_nm,
         power_max_w=c.power_max_w,
         speed_max_rad_s=c.speed_max_rpm * RAD_S_PER_RPM,
         speed_band_rad_s=min(c.speed_limit_band_rpm, c.speed_max_rpm) * RAD_S_PER_RPM,
         regen_power_max_w=c.regen_power_max_w,
-        lag_s=c.torque_time_constant_s,
         loss_kind=kind,
         efficiency=c.efficiency if kind == LOSS_CONSTANT else 1.0,  # the loss models: no constant efficiency (unused)
         k_copper_w_per_nm2=k_cu,

@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import balancing, battery, cycle, driver, lap_profile, motor, thermal, tyre, vehicle
+from . import balancing, battery, cycle, driveline, driver, lap_profile, motor, thermal, tyre, vehicle
 from .battery import LIMIT_NONE, LIMIT_POWER, LIMIT_REGEN, LIMIT_TEMPERATURE
 from .config import Config
 from .configure import to_config
@@ -179,7 +179,7 @@ class Motion(NamedTuple):
 
 
 @inline_kernel
-def _motion(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p):
+def _motion(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p):
     """What a motor torque held over the step does to a vehicle on rigid tyres (Eq. 1, 2).
 
     The friction brakes take the braking the motor did not, on the vehicle.
@@ -187,13 +187,12 @@ def _motion(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, mp
     (its angle / dt), so the energy the pack pays is the shaft work the step
     really does.
     """
-    gear = mp.gear_ratio
-    f_wheel = vehicle.tractive_force(torque, gear, vp)
+    f_wheel = driveline.tractive_force(torque, dl, vp.wheel_radius_m)
     f_brake = 0.0
     if demand < 0.0:
         f_brake = min(max(f_wheel - demand, 0.0), dp.brake_force_max_n)
     v_new, ds = vehicle.advance(v, f_wheel - f_aero - f_grade, f_roll + f_brake, dt, vp.mass_kg)
-    omega_mean = vehicle.motor_speed(ds / dt, gear, vp)
+    omega_mean = driveline.motor_speed(ds / dt, dl, vp.wheel_radius_m)
     power = motor.electrical_power(torque, omega_mean, mp)
     return Motion(
         torque,
@@ -202,13 +201,13 @@ def _motion(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, mp
         v_new,
         ds,
         v_new / vp.wheel_radius_m,
-        vehicle.motor_speed(ds, gear, vp),
+        driveline.motor_speed(ds, dl, vp.wheel_radius_m),
         f_wheel * ds,
         0.0,
         power,
         f_aero,
         torque,
-        max(vehicle.motor_speed(v, gear, vp), vehicle.motor_speed(v_new, gear, vp)),
+        max(driveline.motor_speed(v, dl, vp.wheel_radius_m), driveline.motor_speed(v_new, dl, vp.wheel_radius_m)),
         torque * omega_mean,
         power,
     )
@@ -223,14 +222,13 @@ _LIMIT_HALVINGS = 34
 
 
 @inline_kernel
-def _contact(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p):
+def _contact(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p):
     """One implicit step of vehicle and driven wheels (tyre.contact_step) under a motor torque held over it.
 
     Returns (F_x, new speed, distance, new wheel speed, wheel angle, motor torque applied, brake force).
     """
-    gear = mp.gear_ratio
     radius = vp.wheel_radius_m
-    f_wheel = vehicle.tractive_force(torque, gear, vp)
+    f_wheel = driveline.tractive_force(torque, dl, radius)
     f_brake = 0.0
     if demand < 0.0:
         f_brake = min(max(f_wheel - demand, 0.0), dp.brake_force_max_n)
@@ -248,12 +246,12 @@ def _contact(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, m
         tyre_p,
     )
     if t_wheel != f_wheel * radius:  # a locked wheel took less braking torque than asked
-        torque = vehicle.motor_torque_for_force(t_wheel / radius, gear, vp)
+        torque = driveline.motor_torque_for_force(t_wheel / radius, dl, radius)
     return f_x, v_new, ds, w_new, wheel_angle, torque, f_brake
 
 
 @kernel
-def _wheel_substep(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, mp, dp, tyre_p):
+def _wheel_substep(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p):
     """A wheel sub-step of h under a motor torque asked, within the drive's limits at the speed it reaches.
 
     The generating limit is read at the start; a motoring torque that would
@@ -266,39 +264,39 @@ def _wheel_substep(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, 
     contact (_contact), the wheel speed the torque asked would have reached,
     and whether traction control held the slip.
     """
-    gear = mp.gear_ratio
+    gear = dl.gear_ratio
     omega = wheel * gear
     t = min(max(torque, -motor.torque_limit_generating(omega, mp)), motor.torque_limit_motoring(omega, mp))
-    r = _contact(t, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, mp, dp, tyre_p)
+    r = _contact(t, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
     free = r[3]
     gripping = (
         dp.traction_control and t > 0.0 and tyre.slip_ratio(free * vp.wheel_radius_m, r[1], tyre_p) > tyre_p.slip_peak
     )
-    if t > 0.0 and not _allowed(t, r[1], r[3], vp, mp, dp, tyre_p):
+    if t > 0.0 and not _allowed(t, r[1], r[3], vp, dl, mp, dp, tyre_p):
         lo = 0.0
         hi = t
         for _ in range(_LIMIT_HALVINGS):
             mid = 0.5 * (lo + hi)
-            r_mid = _contact(mid, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, mp, dp, tyre_p)
-            if _allowed(mid, r_mid[1], r_mid[3], vp, mp, dp, tyre_p):
+            r_mid = _contact(mid, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
+            if _allowed(mid, r_mid[1], r_mid[3], vp, dl, mp, dp, tyre_p):
                 lo = mid
             else:
                 hi = mid
-        r = _contact(lo, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, mp, dp, tyre_p)
+        r = _contact(lo, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
     return r, free, gripping
 
 
 @inline_kernel
-def _allowed(torque, speed, wheel, vp, mp, dp, tyre_p):
+def _allowed(torque, speed, wheel, vp, dl, mp, dp, tyre_p):
     """Whether a motoring torque is within the drive's limit at the shaft speed it reached, and, with
     traction control, leaves the driven tyres' slip at most at their peak."""
-    if motor.torque_limit_motoring(wheel * mp.gear_ratio, mp) < torque:
+    if motor.torque_limit_motoring(wheel * dl.gear_ratio, mp) < torque:
         return False
     return not dp.traction_control or tyre.slip_ratio(wheel * vp.wheel_radius_m, speed, tyre_p) <= tyre_p.slip_peak
 
 
 @kernel
-def _wheel_motion(t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p):
+def _wheel_motion(t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p):
     """What the motor command does over the step on Magic Formula tyres, in wheel sub-steps where it must.
 
     The wheel's slip and the shaft settle in milliseconds: a step whose shaft
@@ -314,12 +312,11 @@ def _wheel_motion(t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_rol
     flows are the sums of the sub-steps', so its energy closes as each
     sub-step's does.
     """
-    gear = mp.gear_ratio
+    gear = dl.gear_ratio
     n = 1
     while True:
         h = dt / n
-        lag = math.exp(-h / mp.lag_s) if mp.lag_s > 0.0 else 0.0
-        lag_mean = (1.0 - lag) * mp.lag_s / h if mp.lag_s > 0.0 else 0.0
+        lag, lag_mean = driveline.lag_factors(h, dl)
         vs = v
         ws = wheel
         tl = t_lag
@@ -345,14 +342,14 @@ def _wheel_motion(t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_rol
             f_a = vehicle.aero_force(vs, vp)
             t_ask = min(max(t_cmd + (tl - t_cmd) * lag_mean, cap_lo), cap_hi)
             (f_x, v1, ds, w1, wheel_angle, t, f_b), free, gripping = _wheel_substep(
-                t_ask, demand, vs, ws, f_a, f_grade, f_roll, grade, h, vp, mp, dp, tyre_p
+                t_ask, demand, vs, ws, f_a, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p
             )
             shaft_angle = wheel_angle * gear
             omega1 = w1 * gear
             tl = t_cmd + (tl - t_cmd) * lag
             tl = min(max(tl, -motor.torque_limit_generating(omega1, mp)), motor.torque_limit_motoring(omega1, mp))
             tl = min(max(tl, cap_lo), cap_hi)
-            t_wheel = vehicle.tractive_force(t, gear, vp) * vp.wheel_radius_m
+            t_wheel = driveline.tractive_force(t, dl, vp.wheel_radius_m) * vp.wheel_radius_m
             shaft += t * shaft_angle
             angle += shaft_angle
             p_dc = motor.electrical_power(t, shaft_angle / h, mp)
@@ -397,7 +394,7 @@ def _power_max(e_pack, r_pack):
 
 @kernel
 def _allowed_torque(
-    t_want, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p, e_pack, r_pack, i_min, i_max
+    t_want, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p, e_pack, r_pack, i_min, i_max
 ):
     """The torque nearest t_want, between 0 and t_want, whose current the cells allow.
 
@@ -409,7 +406,7 @@ def _allowed_torque(
     hi = t_want
     for _ in range(50):
         mid = 0.5 * (lo + hi)
-        p = _motion(mid, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p).power_w
+        p = _motion(mid, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p).power_w
         i = battery.current_for_power(p, e_pack, r_pack)
         if i_min <= i <= i_max and p <= _power_max(e_pack, r_pack):
             lo = mid
@@ -419,15 +416,15 @@ def _allowed_torque(
 
 
 @kernel
-def _limited_torque(t_want, demand, v, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p):
+def _limited_torque(t_want, demand, v, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p):
     """Rigid tyres: the largest motoring torque up to t_want that the drive's limit allows at the shaft
     speed the step ends at (by bisection, as _wheel_substep does for a wheel sub-step)."""
     lo = 0.0
     hi = t_want
     for _ in range(_LIMIT_HALVINGS):
         mid = 0.5 * (lo + hi)
-        v_end = _motion(mid, demand, v, 0.0, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p).speed_mps
-        if motor.torque_limit_motoring(vehicle.motor_speed(v_end, mp.gear_ratio, vp), mp) >= mid:
+        v_end = _motion(mid, demand, v, 0.0, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p).speed_mps
+        if motor.torque_limit_motoring(driveline.motor_speed(v_end, dl, vp.wheel_radius_m), mp) >= mid:
             lo = mid
         else:
             hi = mid
@@ -436,7 +433,25 @@ def _limited_torque(t_want, demand, v, f_aero, f_grade, f_roll, grade, dt, vp, m
 
 @kernel
 def _allowed_cap(
-    t_want, t_cmd, t_lag, demand, v, wheel, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p, e_pack, r_pack, i_min, i_max
+    t_want,
+    t_cmd,
+    t_lag,
+    demand,
+    v,
+    wheel,
+    f_grade,
+    f_roll,
+    grade,
+    dt,
+    vp,
+    dl,
+    mp,
+    dp,
+    tyre_p,
+    e_pack,
+    r_pack,
+    i_min,
+    i_max,
 ):
     """_allowed_torque for wheel sub-steps: the cap on every sub-step's torque, between 0 and t_want."""
     lo = 0.0
@@ -445,7 +460,7 @@ def _allowed_cap(
         mid = 0.5 * (lo + hi)
         cap_lo, cap_hi = (-math.inf, mid) if t_want >= 0.0 else (mid, math.inf)
         p = _wheel_motion(
-            t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p
+            t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p
         )
         i = battery.current_for_power(p.power_w, e_pack, r_pack)
         if i_min <= i <= i_max and p.power_w <= _power_max(e_pack, r_pack):
@@ -465,6 +480,7 @@ def _loop(
     every,
     cutoff_stop,
     vp,
+    dl,
     mp,
     dp,
     tyre_p,
@@ -499,9 +515,8 @@ def _loop(
     # applies is the lag's exact mean over the step, which decays by `lag_mean`
     # (as the RC branch of the cells is integrated), so the step's work does not
     # depend on how the lag compares with the step.
-    lag = math.exp(-dt / mp.lag_s) if mp.lag_s > 0.0 else 0.0
-    lag_mean = (1.0 - lag) * mp.lag_s / dt if mp.lag_s > 0.0 else 0.0
-    gear = mp.gear_ratio
+    lag, lag_mean = driveline.lag_factors(dt, dl)
+    gear = dl.gear_ratio
     decay = driver.derivative_decay(dt, dp)
 
     # t = 0: at rest, no current; the terminal voltage is the open-circuit one.
@@ -552,8 +567,8 @@ def _loop(
         err = v_ref[n] - v
         t_mot = motor.torque_limit_motoring(omega, mp)
         t_gen = motor.torque_limit_generating(omega, mp)
-        f_max = vehicle.tractive_force(t_mot, gear, vp)
-        f_min = -(dp.brake_force_max_n - vehicle.tractive_force(-t_gen, gear, vp))
+        f_max = driveline.tractive_force(t_mot, dl, vp.wheel_radius_m)
+        f_min = -(dp.brake_force_max_n - driveline.tractive_force(-t_gen, dl, vp.wheel_radius_m))
         if driver.holding(v, v_ref[n + 1]):
             demand = f_min
             integral = 0.0
@@ -565,9 +580,9 @@ def _loop(
 
         # 2. motor torque command and lag
         if demand >= 0.0:
-            t_cmd = min(vehicle.motor_torque_for_force(demand, gear, vp), t_mot)
+            t_cmd = min(driveline.motor_torque_for_force(demand, dl, vp.wheel_radius_m), t_mot)
         elif omega > 0.0:
-            t_cmd = max(vehicle.motor_torque_for_force(dp.regen_fraction * demand, gear, vp), -t_gen)
+            t_cmd = max(driveline.motor_torque_for_force(dp.regen_fraction * demand, dl, vp.wheel_radius_m), -t_gen)
         else:
             t_cmd = 0.0
         t_end = t_cmd + (t_lag - t_cmd) * lag
@@ -575,14 +590,14 @@ def _loop(
 
         # 3. brakes, motion over the step, and the pack current that pays for it
         if rigid:
-            m = _motion(t_step, demand, v, wheel_speed, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p)
-            omega_end = vehicle.motor_speed(m.speed_mps, gear, vp)
+            m = _motion(t_step, demand, v, wheel_speed, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p)
+            omega_end = driveline.motor_speed(m.speed_mps, dl, vp.wheel_radius_m)
             if t_step > 0.0 and omega_end < mp.speed_max_rad_s and motor.torque_limit_motoring(omega_end, mp) < t_step:
                 # the shaft would end the step past the speed at which its limit allows this torque; a step
                 # that would take it past the motor's speed limit itself is not resolved, and the checks say so
-                t_step = _limited_torque(t_step, demand, v, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p)
+                t_step = _limited_torque(t_step, demand, v, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p)
                 t_end = min(t_end, t_step)
-                m = _motion(t_step, demand, v, wheel_speed, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p)
+                m = _motion(t_step, demand, v, wheel_speed, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p)
         else:
             m = _wheel_motion(
                 t_cmd,
@@ -597,6 +612,7 @@ def _loop(
                 grade,
                 dt,
                 vp,
+                dl,
                 mp,
                 dp,
                 tyre_p,
@@ -635,6 +651,7 @@ def _loop(
                 grade,
                 dt,
                 vp,
+                dl,
                 mp,
                 dp,
                 tyre_p,
@@ -644,7 +661,7 @@ def _loop(
                 i_max,
             )
             m = _wheel_motion(
-                t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel_speed, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p
+                t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel_speed, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p
             )
             i_step = min(max(battery.current_for_power(m.power_w, e_avail, r_pack), i_min), i_max)
             if limit == LIMIT_REGEN:
@@ -663,6 +680,7 @@ def _loop(
                 grade,
                 dt,
                 vp,
+                dl,
                 mp,
                 dp,
                 tyre_p,
@@ -671,7 +689,7 @@ def _loop(
                 i_min,
                 i_max,
             )
-            m = _motion(t_step, demand, v, wheel_speed, f_aero, f_grade, f_roll, grade, dt, vp, mp, dp, tyre_p)
+            m = _motion(t_step, demand, v, wheel_speed, f_aero, f_grade, f_roll, grade, dt, vp, dl, mp, dp, tyre_p)
             i_step = min(max(battery.current_for_power(m.power_w, e_avail, r_pack), i_min), i_max)
             if limit == LIMIT_REGEN:
                 acc.regen_limited_s += dt
@@ -736,7 +754,7 @@ def _loop(
         v = m.speed_mps
         n += 1
         if rigid:
-            omega = vehicle.motor_speed(v, gear, vp)
+            omega = driveline.motor_speed(v, dl, vp.wheel_radius_m)
         else:
             wheel_speed = m.wheel_speed_rad_s
             omega = wheel_speed * gear
@@ -830,6 +848,7 @@ def run(cfg: Any) -> RawRun:
     v_ref = cyc.speed_at(np.arange(n_steps + 1) * dt)
 
     vp = vehicle.params(c.vehicle, c.surface, c.battery)
+    dl = driveline.params(c.driveline)
     mp = motor.params(c.motor)
     dp = driver.params(c.driver)
     tyre_p = tyre.params(c)
@@ -857,6 +876,7 @@ def run(cfg: Any) -> RawRun:
         every,
         c.battery.cutoff_action == "stop",
         vp,
+        dl,
         mp,
         dp,
         tyre_p,

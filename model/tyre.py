@@ -68,7 +68,7 @@ def params(c: Config) -> TyreParams:
             MODEL_RIGID, s.b, s.c, s.d, s.e, 1.0, 0.0, 0.0, v.cg_height_m, v.wheelbase_m, v.cg_to_front_axle_m, driven
         )
     wheels_driven = 4 if driven == DRIVEN_ALL else 2
-    inertia = wheels_driven * v.wheel_inertia_kg_m2 + c.motor.rotor_inertia_kg_m2 * c.motor.gear_ratio**2
+    inertia = wheels_driven * v.wheel_inertia_kg_m2 + c.motor.rotor_inertia_kg_m2 * c.driveline.gear_ratio**2
     mf = TyreParams(MODEL_MAGIC_FORMULA, s.b, s.c, s.d, s.e, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, driven)
     return TyreParams(
         MODEL_MAGIC_FORMULA,

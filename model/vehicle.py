@@ -1,4 +1,4 @@
-"""Longitudinal vehicle dynamics, Eq. (1) to (6), and the mass budget.
+"""Longitudinal vehicle dynamics, Eq. (1) and (3) to (5), and the mass budget (the gear, Eq. (2) and (6): driveline.py).
 
 The force laws are scalar functions compiled with numba so that the time loop
 (:mod:`model.simulate`) and the analytic studies share one implementation.
@@ -29,7 +29,6 @@ class VehicleParams(NamedTuple):
     wind_speed_mps: float
     rolling_coeff: float  # mu_r
     gravity_m_s2: float
-    eta_transmission: float
 
 
 def pack_cells(b: BatteryConfig) -> int:
@@ -59,28 +58,7 @@ def params(c: VehicleConfig, surface: SurfaceConfig, battery: BatteryConfig) -> 
         wind_speed_mps=c.wind_speed_mps,
         rolling_coeff=surface.rolling_resistance,
         gravity_m_s2=c.gravity_m_s2,
-        eta_transmission=c.transmission_efficiency,
     )
-
-
-@kernel
-def tractive_force(torque_nm, gear_ratio, p):
-    """Wheel force from motor torque, Eq. (2).
-
-    In regeneration the power flows the other way through the gear, so the
-    wheel must supply tau*G/r_w/eta_t for the motor to receive tau.
-    """
-    if torque_nm >= 0.0:
-        return torque_nm * gear_ratio * p.eta_transmission / p.wheel_radius_m
-    return torque_nm * gear_ratio / (p.eta_transmission * p.wheel_radius_m)
-
-
-@kernel
-def motor_torque_for_force(force_n, gear_ratio, p):
-    """Inverse of :func:`tractive_force`."""
-    if force_n >= 0.0:
-        return force_n * p.wheel_radius_m / (gear_ratio * p.eta_transmission)
-    return force_n * p.wheel_radius_m * p.eta_transmission / gear_ratio
 
 
 @kernel
@@ -126,12 +104,6 @@ def advance(speed_mps, drive_n, resist_n, dt, mass_kg):
         v_new = dt * (drive_n - resist_n) / mass_kg
         return v_new, 0.5 * v_new * dt
     return 0.0, 0.0
-
-
-@kernel
-def motor_speed(speed_mps, gear_ratio, p):
-    """Eq. (6) solved for omega_m."""
-    return speed_mps * gear_ratio / p.wheel_radius_m
 
 
 def road_load(speed_mps: float, grade_rad: float, p: VehicleParams) -> float:

@@ -8,7 +8,7 @@
 # numbers, so gears tie on them; a tie on the largest shortfall goes to the
 # smaller sum of shortfalls (pipelines/analysis/decision.py).
 description: "Gear ratio for acceleration, endurance, hill climb, lap time and laps in 4 h"
-design: motor.gear_ratio
+design: driveline.gear_ratio
 per: [surface]
 objectives:
   - study: gear_acceleration

@@ -7,7 +7,7 @@
 # surface gets its own Pareto front, and the rule picks the gear that falls
 # least short of the best on any event on any surface.
 description: "Gear ratio for acceleration, endurance and hill climb, with traction control"
-design: motor.gear_ratio
+design: driveline.gear_ratio
 per: [surface]
 objectives:
   - study: gear_acceleration_tc

@@ -11,7 +11,7 @@ description: "Acceleration, 45.72 m, over gear ratio and surface (loss-map motor
 scenario: acceleration
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   driver.traction_control: false   # full throttle: the demand goes to the tyres as asked (conf/study/gear_acceleration_tc.yaml: on)

@@ -8,7 +8,7 @@ description: "Endurance, 4 h on the hilly lap, over gear ratio and surface (loss
 scenario: endurance_lap_4h
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   driver.traction_control: false   # full throttle: the demand goes to the tyres as asked (conf/study/gear_endurance_tc.yaml: on)

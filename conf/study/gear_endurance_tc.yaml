@@ -5,7 +5,7 @@ description: "Endurance, 4 h on the hilly lap, over gear ratio and surface, with
 scenario: endurance_lap_4h
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   motor: pmsm_8p4kw_map

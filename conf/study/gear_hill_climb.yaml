@@ -7,7 +7,7 @@ description: "Hill climb over gear ratio and surface (loss-map motor)"
 scenario: hill_climb
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   driver.traction_control: false   # full throttle: the demand goes to the tyres as asked (conf/study/gear_hill_climb_tc.yaml: on)

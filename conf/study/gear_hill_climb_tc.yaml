@@ -5,7 +5,7 @@ description: "Hill climb over gear ratio and surface, with traction control (los
 scenario: hill_climb
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   motor: pmsm_8p4kw_map

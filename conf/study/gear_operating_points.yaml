@@ -6,7 +6,7 @@ description: "Operating points on the motor map: one endurance lap on dry dirt a
 scenario: endurance_lap_4h
 mode: product
 axes:
-  motor.gear_ratio: 5.0, 8.0, 11.0, 14.0
+  driveline.gear_ratio: 5.0, 8.0, 11.0, 14.0
 fixed:
   surface: dry_dirt
   motor: pmsm_8p4kw_map

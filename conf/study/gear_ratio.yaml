@@ -3,4 +3,4 @@ description: "Gear ratio sweep (paper Table 4)"
 scenario: endurance_4h
 mode: product
 axes:
-  motor.gear_ratio: range(6, 11)
+  driveline.gear_ratio: range(6, 11)

@@ -18,4 +18,4 @@ bounds:
   vehicle.mass_kg: [240, 300]
   vehicle.drag_coefficient: [0.5, 0.9]
   surface.rolling_resistance: [0.010, 0.020]
-  motor.gear_ratio: [6, 10]
+  driveline.gear_ratio: [6, 10]

@@ -7,7 +7,7 @@ description: "4 h endurance on the Baja endurance course over gear ratio and sur
 scenario: endurance_track_4h
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   driver.traction_control: false

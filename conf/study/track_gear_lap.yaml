@@ -7,7 +7,7 @@ description: "Flying lap of the Baja endurance course over gear ratio and surfac
 scenario: lap
 mode: product
 axes:
-  motor.gear_ratio: range(5, 14.5, 0.5)
+  driveline.gear_ratio: range(5, 14.5, 0.5)
   surface: dry_dirt, loose_gravel, wet_asphalt
 fixed:
   driver.traction_control: false

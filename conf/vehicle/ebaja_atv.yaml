@@ -15,7 +15,6 @@ frontal_area_m2: 0.9          # A_f, Eq. (3)
 air_density_kg_m3: 1.2        # rho_a, Eq. (3)
 wind_speed_mps: 0.0           # v_w, Eq. (3)
 gravity_m_s2: 9.81
-transmission_efficiency: 0.95 # eta_t, Eq. (2)
 # Geometry and inertia, for the load transfer and slip of tyre=magic_formula.
 # The paper gives none; Baja SAE cars of this size: a 1.52 m (60 in) wheelbase
 # and a 0.61 m (24 in) CG height on one team's published spec sheet, 1.50 m

@@ -27,7 +27,7 @@ reference.plot(os.path.join(out, "reference.png"))
 
 # %%
 for gear in (6.0, 8.0, 10.0):
-    r = model.simulate(model.compose([f"motor.gear_ratio={gear}"]))
+    r = model.simulate(model.compose([f"driveline.gear_ratio={gear}"]))
     print(
         f"G_r {gear:4.1f}: {r.summary['specific_energy_wh_per_km']:.2f} Wh/km, "
         f"motor speed max {r.timeseries['motor_speed_rpm'].max():.0f} rpm"

@@ -1,11 +1,11 @@
 """Decisions: one design chosen from the studies of the events it must serve (``conf/decision/*.yaml``).
 
-A decision names a design axis (``motor.gear_ratio``), the axes that are
+A decision names a design axis (``driveline.gear_ratio``), the axes that are
 conditions rather than choices (``per: [surface]``), and two or more
 objectives, each a column of a study's summary to minimise or maximise::
 
     description: "Gear ratio for the Baja SAE events"
-    design: motor.gear_ratio
+    design: driveline.gear_ratio
     per: [surface]
     objectives:
       - {study: gear_acceleration, column: time_to_45_72m_s, direction: minimize, label: "45.72 m (s)"}

@@ -369,16 +369,17 @@ def motor_map_figure(c, runs: dict[str, pd.DataFrame], title: str, path: str, re
 
 
 def same_motor(configs: dict[str, Any]) -> None:
-    """The points of a motor map figure share one motor, but for the gear: ValueError naming the first that does not."""
+    """The points of a motor map figure share one motor (their drivelines, the gear among them, may differ):
+    ValueError naming the first that does not."""
     first_label, first = next(iter(configs.items()))
-    base = {k: v for k, v in vars(first.motor).items() if k != "gear_ratio"}
+    base = vars(first.motor)
     for label, c in configs.items():
-        other = {k: v for k, v in vars(c.motor).items() if k != "gear_ratio"}
+        other = vars(c.motor)
         if other != base:
             moved = sorted(k for k in base if base.get(k) != other.get(k))
             raise ValueError(
                 f"point {label}: its motor differs from point {first_label}'s in {moved}; a motor map figure "
-                "draws one motor's map, so its points may differ in motor.gear_ratio only"
+                "draws one motor's map, so its points may differ in the driveline (driveline.gear_ratio) only"
             )
 
 

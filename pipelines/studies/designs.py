@@ -8,7 +8,7 @@ spreads ``n`` points over the box of ``bounds`` instead::
     seed: 7                    # the same seed and n give the same points, run after run
     bounds:                    # per axis [low, high]: a config key with a numeric value
       vehicle.mass_kg: [240, 300]
-      motor.gear_ratio: [6, 10]
+      driveline.gear_ratio: [6, 10]
     integer: [battery.modules_in_series]   # optional: axes sampled as whole numbers
     fixed:                     # optional, every mode: config overrides for every point, not in the ids
       motor: pmsm_8p4kw_losses

@@ -71,9 +71,9 @@ def read_study(path: str, conf_dir: str) -> Study:
     >>> conf = os.path.join(ROOT, "conf")
     >>> study = read_study(os.path.join(conf, "study", "gear_ratio.yaml"), conf)
     >>> study.name, study.path, study.scenario, study.mode, study.axes
-    ('gear_ratio', 'conf/study/gear_ratio.yaml', 'endurance_4h', 'product', {'motor.gear_ratio': [6, 7, 8, 9, 10]})
+    ('gear_ratio', 'conf/study/gear_ratio.yaml', 'endurance_4h', 'product', {'driveline.gear_ratio': [6, 7, 8, 9, 10]})
     >>> [p.id for p in study.points][:2], study.points[0].values
-    (['motor.gear_ratio=6', 'motor.gear_ratio=7'], {'motor.gear_ratio': 6})
+    (['driveline.gear_ratio=6', 'driveline.gear_ratio=7'], {'driveline.gear_ratio': 6})
 
     A bad file is refused, naming the key:
 

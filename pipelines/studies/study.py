@@ -6,7 +6,7 @@ A study file names a scenario (``conf/scenario/``), a mode and its axes::
     scenario: endurance_4h
     mode: product            # product (grid) or zip
     axes:
-      motor.gear_ratio: range(6, 11)
+      driveline.gear_ratio: range(6, 11)
 
 Axis values are written as Hydra sweeps (``a,b,c``, ``range(...)``,
 ``choice(...)``), a single value, or a YAML list. An axis key is a config
@@ -15,7 +15,7 @@ key (``vehicle.mass_kg``) or a config group (``motor``, choosing a file of
 job, and every error names the study file and the key.
 
 A point's id is ``key=value`` per axis, joined by ``,`` (Hydra's own
-override_dirname style), so ``results/gear_ratio/motor.gear_ratio=6/``
+override_dirname style), so ``results/gear_ratio/driveline.gear_ratio=6/``
 reads as what it ran. An id is a folder name and a Snakemake wildcard, so
 values are literal (no ``${...}`` interpolation), made of a safe set of
 characters, and ids fit a file name (255 bytes).
@@ -582,7 +582,12 @@ class Resolver:
         return OmegaConf.structured(self.resolve(study, point).config)
 
     def _set(self, cfg, study: Study, key: str, value: Any) -> None:
+        from model.configure import moved
+
         node, path, section = cfg, [], study.section(key)
+        relocated = moved(key, f"{study.path}: {section}.{key}={format_value(value)}", format_value(value))
+        if relocated is not None:
+            raise StudyError(str(relocated))
         for part in key.split("."):
             where = ".".join(path)
             if not OmegaConf.is_dict(node):

@@ -23,8 +23,8 @@ def test_a_vehicle_without_mass_is_refused_naming_the_mass():
 
 
 def test_an_unphysical_gear_is_refused_before_the_run_naming_the_gear_and_the_bound():
-    with pytest.raises(ConfigError, match=r"motor.gear_ratio=1000000000.0: expected a value <= 50.0 \(single"):
-        model.simulate(cfg("motor.gear_ratio=1e9", "sim.duration_s=60"))
+    with pytest.raises(ConfigError, match=r"driveline.gear_ratio=1000000000.0: expected a value <= 50.0 \(single"):
+        model.simulate(cfg("driveline.gear_ratio=1e9", "sim.duration_s=60"))
 
 
 def test_a_cell_share_of_the_pack_that_outweighs_the_vehicle_is_refused_naming_the_mass_keys():

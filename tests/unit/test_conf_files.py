@@ -68,7 +68,7 @@ def test_each_loss_model_has_its_own_schema():
     rated = model.to_config(model.compose(["motor=pmsm_8p4kw_losses"])).motor
     assert type(constant).__name__ == "ConstantLossMotorConfig" and not hasattr(constant, "rated")
     assert type(rated).__name__ == "RatedPointMotorConfig" and not hasattr(rated, "efficiency")
-    assert (rated.gear_ratio, rated.rated.speed_rpm) == (constant.gear_ratio, 3000.0)
+    assert (rated.torque_max_nm, rated.rated.speed_rpm) == (constant.torque_max_nm, 3000.0)
 
 
 def test_a_config_as_plain_data_is_typed_by_its_loss_model():

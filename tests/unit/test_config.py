@@ -13,7 +13,7 @@ from tests.helpers import ROOT, cfg
 
 def test_default_config_holds_the_papers_modified_values():
     c = to_config(cfg())
-    assert (c.vehicle.mass_kg, c.vehicle.tire_radius_m, c.motor.gear_ratio) == (270.0, 0.30, 8.0)
+    assert (c.vehicle.mass_kg, c.vehicle.tire_radius_m, c.driveline.gear_ratio) == (270.0, 0.30, 8.0)
     assert (c.motor.torque_max_nm, c.motor.power_max_w, c.motor.efficiency) == (79.22, 8400.0, 0.92)
     assert (c.battery.modules_in_series, c.battery.cells_in_series, c.battery.cells_in_parallel) == (5, 4, 16)
     assert (c.battery.cell.capacity_ah, c.battery.wiring_resistance_ohm) == (5.0, 0.05)
@@ -25,7 +25,7 @@ def test_default_config_holds_the_papers_modified_values():
     [
         "vehicle.mass_kg=285",
         "vehicle.tire_radius_m=0.28",
-        "motor.gear_ratio=9",
+        "driveline.gear_ratio=9",
         "battery.modules_in_series=6",
         "cycle.grade_deg=5",
         "sim.duration_s=50",
@@ -42,7 +42,7 @@ def test_the_study_override_keys_exist(override):
     [
         ("vehicle.mass_kg=0", r"vehicle.mass_kg=0.0: expected a value > 0"),
         ("vehicle.mass_kg=-5", r"vehicle.mass_kg=-5.0: expected a value > 0"),
-        ("motor.gear_ratio=0", r"motor.gear_ratio=0.0: expected a value > 0"),
+        ("driveline.gear_ratio=0", r"driveline.gear_ratio=0.0: expected a value > 0"),
         ("battery.soc_initial=1.2", r"battery.soc_initial=1.2: expected a value <= 1"),
         ("battery.soc_initial=-0.1", r"battery.soc_initial=-0.1: expected a value >= 0"),
         ("battery.modules_in_series=0", r"battery.modules_in_series=0: expected a value >= 1"),

@@ -360,7 +360,7 @@ def _write(conf, text, name="mine"):
 
 GOOD = """\
 description: "mine"
-design: motor.gear_ratio
+design: driveline.gear_ratio
 per: [surface]
 objectives:
   - {study: gear_acceleration, column: time_to_45_72m_s, direction: minimize, label: "t (s)"}
@@ -380,7 +380,7 @@ def test_the_projects_gear_decision_reads_its_five_studies(project_conf):
     ]
     assert [o.column for o in d.objectives][3:] == ["lap_time_s", "laps_completed"]
     assert [o.direction for o in d.objectives][3:] == ["minimize", "maximize"]
-    assert d.axes == ["surface", "motor.gear_ratio"] and d.paper == 8.0
+    assert d.axes == ["surface", "driveline.gear_ratio"] and d.paper == 8.0
 
 
 def test_the_projects_traction_control_decision_reads_its_three_studies(project_conf):
@@ -394,8 +394,11 @@ def test_the_projects_traction_control_decision_reads_its_three_studies(project_
         (("study: gear_acceleration,", "study: gear_acceleration_tc,"), "its studies set the driver differently"),
         (("rule: minimax_shortfall", "rule: best"), "rule='best': expected one of ['minimax_shortfall']"),
         (('direction: minimize, label: "t', 'direction: least, label: "t'), "direction='least': expected one of"),
-        (("design: motor.gear_ratio", "desgn: motor.gear_ratio"), "desgn: not a config key (did you mean design?)"),
-        (("per: [surface]", "per: []"), "its axes are ['motor.gear_ratio', 'surface']; expected exactly"),
+        (
+            ("design: driveline.gear_ratio", "desgn: driveline.gear_ratio"),
+            "desgn: not a config key (did you mean design?)",
+        ),
+        (("per: [surface]", "per: []"), "its axes are ['driveline.gear_ratio', 'surface']; expected exactly"),
         (("study: gear_endurance", "study: gear_ratio"), "objectives.1.study='gear_ratio': its axes are"),
         (("study: gear_endurance", "study: gear_endurancee"), "no file conf/study/gear_endurancee.yaml"),
         (("column: specific_energy_wh_per_km", "column: time_to_45_72m_s"), "the column names"),
@@ -433,11 +436,11 @@ def test_a_baseline_decision_needs_its_studies_in_the_baseline(project_conf):
 
 
 def test_a_decision_column_that_is_its_design_axis_is_refused_when_the_file_is_read(project_conf):
-    path = _write(project_conf, GOOD.replace("column: specific_energy_wh_per_km", "column: motor.gear_ratio"))
+    path = _write(project_conf, GOOD.replace("column: specific_energy_wh_per_km", "column: driveline.gear_ratio"))
     with pytest.raises(DecisionError) as err:
         read_decision(path, _studies(project_conf))
     assert str(err.value).startswith(
-        "conf/decision/mine.yaml: objectives.1.column='motor.gear_ratio': an axis of the decision (design or per)"
+        "conf/decision/mine.yaml: objectives.1.column='driveline.gear_ratio': an axis of the decision (design or per)"
     ), err.value
 
 
@@ -453,7 +456,7 @@ def test_a_typo_in_a_decision_column_stops_the_plan_before_any_job_with_a_did_yo
         "conf/decision/mine.yaml: objectives.1.column='specific_energy_wh_per_kmh': not a column of "
         "results/gear_endurance/summary.parquet (did you mean specific_energy_wh_per_km?); expected one of ["
     ), err.value
-    assert "'pack_lasts'" in str(err.value) and "'motor.gear_ratio'" not in str(err.value)
+    assert "'pack_lasts'" in str(err.value) and "'driveline.gear_ratio'" not in str(err.value)
 
 
 @pytest.mark.project  # composes the paper's three gear studies

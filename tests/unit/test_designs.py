@@ -136,7 +136,7 @@ def test_the_fixed_block_applies_to_every_point_and_stays_out_of_the_ids(conf):
         axes:
           vehicle.mass_kg: 250, 290
         fixed:
-          motor.gear_ratio: 9.0
+          driveline.gear_ratio: 9.0
           motor: pmsm_8p4kw_losses
     """,
     )
@@ -145,10 +145,10 @@ def test_the_fixed_block_applies_to_every_point_and_stays_out_of_the_ids(conf):
     )
     s, configs = load(conf)
     assert [p.id for p in s["grid"].points] == ["vehicle.mass_kg=250", "vehicle.mass_kg=290"]
-    assert all("motor.gear_ratio" not in p.values for p in s["grid"].points)
+    assert all("driveline.gear_ratio" not in p.values for p in s["grid"].points)
     for text in configs["grid"].values():
         resolved = OmegaConf.create(text)
-        assert (resolved.motor.gear_ratio, resolved.motor.loss_model) == (9.0, "rated_point")
+        assert (resolved.driveline.gear_ratio, resolved.motor.loss_model) == (9.0, "rated_point")
     assert [OmegaConf.create(t).sim.duration_s for t in configs["sampled"].values()] == [200.0] * 3
     assert [p.id for p in s["sampled"].points] == ["i=0000", "i=0001", "i=0002"]
 
@@ -189,7 +189,7 @@ def test_the_fixed_block_applies_to_every_point_and_stays_out_of_the_ids(conf):
         ("mode: lhs\nn: 8\nseed: 1\nbounds:\n  battery.cutoff_action: [0, 1]\n", "battery.cutoff_action"),
         ("mode: lhs\nn: 8\nseed: 1\nbounds:\n  vehicle.mass: [240, 300]\n", "bounds.vehicle.mass: not a config key"),
         (
-            "mode: lhs\nn: 8\nseed: 1\nbounds:\n  vehicle.mass_kg: [240, 300]\naxes:\n  motor.gear_ratio: 6, 8\n",
+            "mode: lhs\nn: 8\nseed: 1\nbounds:\n  vehicle.mass_kg: [240, 300]\naxes:\n  driveline.gear_ratio: 6, 8\n",
             "axes: mode lhs samples its axes from bounds",
         ),
         (
@@ -202,8 +202,8 @@ def test_the_fixed_block_applies_to_every_point_and_stays_out_of_the_ids(conf):
             "an integer axis needs whole-number bounds",
         ),
         (
-            "mode: lhs\nn: 8\nseed: 1\ninteger: [motor.gear_ratio]\nbounds:\n  vehicle.mass_kg: [240, 300]\n",
-            "integer=['motor.gear_ratio']; expected a list of keys of bounds",
+            "mode: lhs\nn: 8\nseed: 1\ninteger: [driveline.gear_ratio]\nbounds:\n  vehicle.mass_kg: [240, 300]\n",
+            "integer=['driveline.gear_ratio']; expected a list of keys of bounds",
         ),
         ("mode: lhs\nn: 20000\nseed: 1\nbounds:\n  vehicle.mass_kg: [240, 300]\n", "20000 points; expected at most"),
         (
@@ -253,11 +253,11 @@ def test_the_fixed_block_applies_to_every_point_and_stays_out_of_the_ids(conf):
             "fixed.vehicle.mass_kg: vehicle.mass_kg is also an axis of the study",
         ),
         (
-            "axes:\n  motor.gear_ratio: 6, 8\nfixed:\n  motor.gear_ratio: 7\n",
-            "fixed.motor.gear_ratio: motor.gear_ratio is also an axis",
+            "axes:\n  driveline.gear_ratio: 6, 8\nfixed:\n  driveline.gear_ratio: 7\n",
+            "fixed.driveline.gear_ratio: driveline.gear_ratio is also an axis",
         ),
         ("axes: {}\nfixed:\n  vehicle.mass: 270\n", "fixed.vehicle.mass: not a config key"),
-        ("axes: {}\nfixed:\n  motor.gear_ratio: six\n", "fixed.motor.gear_ratio='six': wrong type"),
+        ("axes: {}\nfixed:\n  driveline.gear_ratio: six\n", "fixed.driveline.gear_ratio='six': wrong type"),
         (
             "axes: {}\nfixed:\n  vehicle.mass_kg: -5\n",
             "(fixed.vehicle.mass_kg): vehicle.mass_kg=-5.0: expected a value > 0",
@@ -339,7 +339,7 @@ def test_a_designs_sample_is_kept_and_read_back_to_the_bit(tmp_path, monkeypatch
         n=8,
         seed=3,
         method="sobol",
-        bounds=(designs.Bound("vehicle.mass_kg", 240.0, 300.0), designs.Bound("motor.gear_ratio", 6.0, 10.0)),
+        bounds=(designs.Bound("vehicle.mass_kg", 240.0, 300.0), designs.Bound("driveline.gear_ratio", 6.0, 10.0)),
     )
     first = designs.unit_sample(design)
     assert len(list(tmp_path.iterdir())) == 1

@@ -18,7 +18,7 @@ CASES = {
         "scenario=acceleration",
         "surface=wet_asphalt",
         "motor=pmsm_8p4kw_map",
-        "motor.gear_ratio=6.5",
+        "driveline.gear_ratio=6.5",
     ],
     "acceleration_dry_dirt": ["scenario=acceleration", "surface=dry_dirt"],
     "acceleration_ice": ["scenario=acceleration", "surface=ice"],
@@ -38,7 +38,7 @@ CASES = {
         "scenario=hill_climb",
         "surface=wet_asphalt",
         "motor=pmsm_8p4kw_map",
-        "motor.gear_ratio=6.5",
+        "driveline.gear_ratio=6.5",
     ],
 }
 EVENT_FIGURES = ("time_to_30_48m_s", "time_to_45_72m_s", "time_up_slope_s", "climbable_grade_deg")

@@ -97,7 +97,7 @@ def test_the_efficiency_map_is_blank_outside_the_envelope_and_the_constant_effic
 
 
 def test_a_motor_map_figure_refuses_points_whose_motors_differ_beyond_the_gear():
-    a, b = to_config(cfg("motor.gear_ratio=6")), to_config(cfg("motor.gear_ratio=9"))
+    a, b = to_config(cfg("driveline.gear_ratio=6")), to_config(cfg("driveline.gear_ratio=9"))
     event_figures.same_motor({"a": a, "b": b})  # the gear may differ
     other = to_config(cfg("motor.torque_max_nm=60"))
     with pytest.raises(ValueError, match=r"point b: its motor differs from point a's in \['torque_max_nm'\]"):

@@ -73,10 +73,10 @@ def test_the_hill_climb_gives_the_steepest_grade_and_the_time_up_the_slope():
 
 CLIMBS = [
     ["surface=loose_gravel"],
-    ["surface=dry_asphalt", "motor=pmsm_8p4kw_map", "motor.gear_ratio=11"],
-    ["surface=mud", "motor.gear_ratio=5"],
-    ["surface=dry_dirt", "motor=pmsm_8p4kw_map", "motor.gear_ratio=13", "driver.traction_control=true"],
-    ["surface=wet_asphalt", "motor.gear_ratio=6.5", "driver.traction_control=true"],
+    ["surface=dry_asphalt", "motor=pmsm_8p4kw_map", "driveline.gear_ratio=11"],
+    ["surface=mud", "driveline.gear_ratio=5"],
+    ["surface=dry_dirt", "motor=pmsm_8p4kw_map", "driveline.gear_ratio=13", "driver.traction_control=true"],
+    ["surface=wet_asphalt", "driveline.gear_ratio=6.5", "driver.traction_control=true"],
 ]
 
 
@@ -116,7 +116,7 @@ def test_traction_control_holds_the_slip_at_most_at_the_tyres_peak():
     r = model.simulate(model.compose(["scenario=acceleration", "surface=dry_dirt", "driver.traction_control=true"]))
     c = r.raw.config
     ts = r.timeseries
-    wheel = ts["motor_speed_rpm"].to_numpy() * (2 * math.pi / 60) / c.motor.gear_ratio * c.vehicle.tire_radius_m
+    wheel = ts["motor_speed_rpm"].to_numpy() * (2 * math.pi / 60) / c.driveline.gear_ratio * c.vehicle.tire_radius_m
     v = ts["velocity_kmh"].to_numpy() / 3.6
     slip = (wheel - v) / pd.Series(abs(v)).clip(lower=c.tyre.slip_speed_min_mps).to_numpy()
     assert slip.max() <= tyre.params(c).slip_peak * (1 + 1e-6)

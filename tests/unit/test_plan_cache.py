@@ -12,7 +12,7 @@ from pipelines.studies.study import Resolver
 from tests.helpers import ROOT
 
 TINY = "scenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 270, 290\n"
-OTHER = "scenario: reference\naxes:\n  motor.gear_ratio: 8, 9\n"
+OTHER = "scenario: reference\naxes:\n  driveline.gear_ratio: 8, 9\n"
 
 
 @pytest.fixture

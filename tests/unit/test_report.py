@@ -131,14 +131,14 @@ def grid_study():
     """A product of two numeric axes (5 x 4 values) and a one-value axis."""
     mass, drag = np.meshgrid([240, 255, 270, 285, 300], [0.5, 0.7, 0.9, 1.1])
     df = pd.DataFrame(
-        {"vehicle.drag_coefficient": drag.ravel(), "motor.gear_ratio": 8, "vehicle.mass_kg": mass.ravel()}
+        {"vehicle.drag_coefficient": drag.ravel(), "driveline.gear_ratio": 8, "vehicle.mass_kg": mass.ravel()}
     )
     df["energy_kwh"] = 0.1 + 0.0002 * df["vehicle.mass_kg"] + 0.03 * df["vehicle.drag_coefficient"]
     df["soc_final"] = 1.0 - df["energy_kwh"] / 6.0
     return df
 
 
-GRID_AXES = ["vehicle.drag_coefficient", "motor.gear_ratio", "vehicle.mass_kg"]
+GRID_AXES = ["vehicle.drag_coefficient", "driveline.gear_ratio", "vehicle.mass_kg"]
 LABELS = {"energy_kwh": "Energy (kWh)", "soc_final": "Final SOC (-)", "top_speed_kmh": "Top speed (km/h)"}
 
 
@@ -168,7 +168,7 @@ def test_a_grid_of_two_numeric_axes_gets_a_heat_map_per_quantity_with_a_colour_b
     # the axis with more values is x; both are labelled by their config keys
     assert [(ax.get_xlabel(), ax.get_ylabel()) for ax in heat] == [("vehicle.mass_kg", "vehicle.drag_coefficient")] * 2
     assert [t.get_text() for t in heat[0].get_xticklabels()] == ["240", "255", "270", "285", "300"]
-    assert "motor.gear_ratio = 8" in fig._suptitle.get_text()  # the one-value axis is named, not drawn
+    assert "driveline.gear_ratio = 8" in fig._suptitle.get_text()  # the one-value axis is named, not drawn
 
 
 def test_a_heat_maps_data_hold_every_cell_by_its_row_and_column_values(tmp_path):
@@ -221,13 +221,13 @@ def test_the_layout_takes_the_axis_with_the_most_values_as_x_and_never_one_of_on
 def test_a_study_whose_first_axis_has_one_value_is_drawn_against_its_longest_axis():
     df = pd.DataFrame(
         {
-            "motor.gear_ratio": [8] * 6,
+            "driveline.gear_ratio": [8] * 6,
             "vehicle.mass_kg": [240, 270, 300] * 2,
             "motor": ["pmsm_8p4kw"] * 3 + ["pmsm_8p4kw_losses"] * 3,
             "energy_kwh": [1.0, 1.1, 1.2, 1.3, 1.4, 1.5],
         }
     )
-    fig = draw(df, ["motor.gear_ratio", "vehicle.mass_kg", "motor"], ["energy_kwh"])
+    fig = draw(df, ["driveline.gear_ratio", "vehicle.mass_kg", "motor"], ["energy_kwh"])
     (ax,) = panels(fig)
     assert ax.get_xlabel() == "vehicle.mass_kg"
     assert [line.get_label() for line in ax.get_lines()] == ["motor=pmsm_8p4kw", "motor=pmsm_8p4kw_losses"]
@@ -274,18 +274,18 @@ def test_the_legend_sits_in_a_strip_of_its_own_clear_of_every_panel_and_its_tick
 
 
 def test_a_paper_value_far_beyond_a_varying_panel_is_marked_at_its_edge_within_the_limits_with_its_value():
-    df = pd.DataFrame({"motor.gear_ratio": [6, 7, 8, 9, 10], "energy_kwh": [1.50, 1.55, 1.60, 1.66, 1.70]})
+    df = pd.DataFrame({"driveline.gear_ratio": [6, 7, 8, 9, 10], "energy_kwh": [1.50, 1.55, 1.60, 1.66, 1.70]})
     published = {
         "tables": {
             "t4": {
                 "study": "g",
-                "axis": "motor.gear_ratio",
+                "axis": "driveline.gear_ratio",
                 "columns": [{"column": "energy_kwh"}],
                 "rows": {6: [5.12], 8: [1.61], 10: [0.2]},
             }
         }
     }
-    fig = draw(df, ["motor.gear_ratio"], ["energy_kwh"], published, study="g")
+    fig = draw(df, ["driveline.gear_ratio"], ["energy_kwh"], published, study="g")
     (ax,) = panels(fig)
     lo, hi = ax.get_ylim()
     assert hi < 2.0  # our range kept: widening to 5.12 would flatten ours
@@ -304,18 +304,18 @@ def test_a_paper_value_far_beyond_a_varying_panel_is_marked_at_its_edge_within_t
 
 def test_a_paper_value_beyond_a_flat_panel_widens_it_so_the_value_is_drawn():
     """The gear study: our energy does not depend on G_r, the paper's 4.5 to 5.1 kWh do."""
-    df = pd.DataFrame({"motor.gear_ratio": [6, 7, 8, 9, 10], "energy_kwh": [1.54] * 5, "soc_final": [0.76] * 5})
+    df = pd.DataFrame({"driveline.gear_ratio": [6, 7, 8, 9, 10], "energy_kwh": [1.54] * 5, "soc_final": [0.76] * 5})
     published = {
         "tables": {
             "t4": {
                 "study": "g",
-                "axis": "motor.gear_ratio",
+                "axis": "driveline.gear_ratio",
                 "columns": [{"column": "energy_kwh"}, {"column": "soc_final"}],
                 "rows": {6: [5.12, 0.112], 8: [4.51, 0.217], 10: [4.95, 0.141]},
             }
         }
     }
-    fig = draw(df, ["motor.gear_ratio"], ["energy_kwh", "soc_final"], published, study="g")
+    fig = draw(df, ["driveline.gear_ratio"], ["energy_kwh", "soc_final"], published, study="g")
     for ax, ours, want in zip(panels(fig), (1.54, 0.76), ([5.12, 4.51, 4.95], [0.112, 0.217, 0.141]), strict=True):
         lo, hi = ax.get_ylim()
         paper = next(line for line in ax.get_lines() if line.get_label() == "paper")
@@ -498,6 +498,6 @@ def test_a_sampled_axis_gets_round_ticks_not_one_per_sampled_value(n):
 
 
 def test_a_grid_axis_of_few_values_gets_a_tick_per_value():
-    df = pd.DataFrame({"motor.gear_ratio": [6.0, 7.5, 9.0], "energy_kwh": [0.07, 0.05, 0.06]})
-    fig = draw(df, ["motor.gear_ratio"], ["energy_kwh"])
+    df = pd.DataFrame({"driveline.gear_ratio": [6.0, 7.5, 9.0], "energy_kwh": [0.07, 0.05, 0.06]})
+    fig = draw(df, ["driveline.gear_ratio"], ["energy_kwh"])
     assert [t.get_text() for t in panels(fig)[0].get_xticklabels()] == ["6.0", "7.5", "9.0"]

@@ -17,16 +17,16 @@ def test_product_mode_spans_the_grid_in_axis_order(conf):
         "grid",
         """
         axes:
-          motor.gear_ratio: range(6, 8)
+          driveline.gear_ratio: range(6, 8)
           vehicle.mass_kg: 240, 300
     """,
     )
     s, _ = load(conf)
     assert [p.id for p in s["grid"].points] == [
-        "motor.gear_ratio=6,vehicle.mass_kg=240",
-        "motor.gear_ratio=6,vehicle.mass_kg=300",
-        "motor.gear_ratio=7,vehicle.mass_kg=240",
-        "motor.gear_ratio=7,vehicle.mass_kg=300",
+        "driveline.gear_ratio=6,vehicle.mass_kg=240",
+        "driveline.gear_ratio=6,vehicle.mass_kg=300",
+        "driveline.gear_ratio=7,vehicle.mass_kg=240",
+        "driveline.gear_ratio=7,vehicle.mass_kg=300",
     ]
 
 
@@ -37,14 +37,14 @@ def test_zip_mode_pairs_values_side_by_side(conf):
         """
         mode: zip
         axes:
-          motor.gear_ratio: 6, 8
+          driveline.gear_ratio: 6, 8
           vehicle.mass_kg: [240, 300]
     """,
     )
     s, _ = load(conf)
     assert [p.values for p in s["pairs"].points] == [
-        {"motor.gear_ratio": 6, "vehicle.mass_kg": 240},
-        {"motor.gear_ratio": 8, "vehicle.mass_kg": 300},
+        {"driveline.gear_ratio": 6, "vehicle.mass_kg": 240},
+        {"driveline.gear_ratio": 8, "vehicle.mass_kg": 300},
     ]
 
 
@@ -55,20 +55,20 @@ def test_zip_mode_accepts_distinct_pairs_that_repeat_one_axis_value(conf):
         """
         mode: zip
         axes:
-          motor.gear_ratio: 6, 6
+          driveline.gear_ratio: 6, 6
           vehicle.mass_kg: 240, 300
     """,
     )
     s, _ = load(conf)
     assert [p.id for p in s["pairs"].points] == [
-        "motor.gear_ratio=6,vehicle.mass_kg=240",
-        "motor.gear_ratio=6,vehicle.mass_kg=300",
+        "driveline.gear_ratio=6,vehicle.mass_kg=240",
+        "driveline.gear_ratio=6,vehicle.mass_kg=300",
     ]
 
 
 def test_zip_mode_refuses_a_repeated_pair(conf):
-    message = refused(conf, "mode: zip\naxes:\n  motor.gear_ratio: 6, 6\n  vehicle.mass_kg: 240, 240\n")
-    assert "mode: zip: repeated pair(s) ['motor.gear_ratio=6,vehicle.mass_kg=240']" in message, message
+    message = refused(conf, "mode: zip\naxes:\n  driveline.gear_ratio: 6, 6\n  vehicle.mass_kg: 240, 240\n")
+    assert "mode: zip: repeated pair(s) ['driveline.gear_ratio=6,vehicle.mass_kg=240']" in message, message
 
 
 def test_point_ids_are_the_same_on_every_load(conf):
@@ -93,14 +93,18 @@ def test_int_and_float_values_keep_their_type(conf):
         "types",
         """
         axes:
-          motor.gear_ratio: 6, 6.5, 7.0
+          driveline.gear_ratio: 6, 6.5, 7.0
     """,
     )
     s, _ = load(conf)
-    values = [p.values["motor.gear_ratio"] for p in s["types"].points]
+    values = [p.values["driveline.gear_ratio"] for p in s["types"].points]
     assert values == [6, 6.5, 7.0]
     assert [type(v) for v in values] == [int, float, float]
-    assert [p.id for p in s["types"].points] == ["motor.gear_ratio=6", "motor.gear_ratio=6.5", "motor.gear_ratio=7.0"]
+    assert [p.id for p in s["types"].points] == [
+        "driveline.gear_ratio=6",
+        "driveline.gear_ratio=6.5",
+        "driveline.gear_ratio=7.0",
+    ]
 
 
 def test_a_quoted_value_in_a_sweep_is_its_text(conf):
@@ -122,12 +126,12 @@ def test_resolved_point_config_equals_hydras_own_composition(conf):
         """
         scenario: endurance_4h
         axes:
-          motor.gear_ratio: 7
+          driveline.gear_ratio: 7
     """,
     )
     _, configs = load(conf)
-    composed = cfg("scenario=endurance_4h", "motor.gear_ratio=7")
-    assert configs["gear"]["motor.gear_ratio=7"] == OmegaConf.to_yaml(composed, resolve=True)
+    composed = cfg("scenario=endurance_4h", "driveline.gear_ratio=7")
+    assert configs["gear"]["driveline.gear_ratio=7"] == OmegaConf.to_yaml(composed, resolve=True)
 
 
 def test_a_group_axis_chooses_a_config_file(conf):
@@ -176,13 +180,16 @@ def test_a_scenario_axis_runs_each_point_in_its_scenario(conf):
         ("axes:\n  vehicle.mass_kg: []\n", "axes.vehicle.mass_kg: the axis has no values"),
         ("axes:\n  vehicle.mass_kg:\n", "axes.vehicle.mass_kg: the axis has no values"),
         ("scenario: endurance_8h\naxes: {}\n", "scenario='endurance_8h' is not in conf/scenario/"),
-        ("axes:\n  motor.gear_ratio: six, seven\n", "axes.motor.gear_ratio='six': wrong type"),
+        ("axes:\n  driveline.gear_ratio: six, seven\n", "axes.driveline.gear_ratio='six': wrong type"),
         ("axes:\n  vehicle.mass_kg: -5, 10\n", "vehicle.mass_kg=-5.0: expected a value > 0"),
         ("axes:\n  motor: pmsm_8p4kw, nope\n", "axes.motor='nope': no file conf/motor/nope.yaml"),
         ("axes:\n  vehicle: 1, 2\n", "axes.vehicle=1: no file conf/vehicle/1.yaml"),
         ("axes:\n  vehicle.mass_kg: interval(200, 300)\n", "expected discrete values"),
         ("axes:\n  vehicle.mass_kg: 240, 240\n", "repeated value(s) ['240']"),
-        ("mode: zip\naxes:\n  motor.gear_ratio: 6, 7\n  vehicle.mass_kg: 1, 2, 3\n", "zip needs axes of equal length"),
+        (
+            "mode: zip\naxes:\n  driveline.gear_ratio: 6, 7\n  vehicle.mass_kg: 1, 2, 3\n",
+            "zip needs axes of equal length",
+        ),
         ("mode: grid\naxes: {}\n", "mode='grid'"),
         ("axes:\n  battery: {modules_in_series: 4}\n", "not a mapping"),
         ("axes: {}\nfigure_columns: [energy_kwh, energy_kwh]\n", "figure_columns=['energy_kwh', 'energy_kwh']"),
@@ -299,12 +306,12 @@ def test_a_logged_drive_missing_from_a_study_over_files_is_refused_before_any_jo
 def test_a_study_above_the_point_limit_is_refused_unless_it_sets_max_points(conf):
     sweep = conf / "sweep.yaml"
     sweep.write_text(sweep.read_text().replace("max_points: 2000", "max_points: 3"))
-    message = refused(conf, "axes:\n  vehicle.mass_kg: 240, 250\n  motor.gear_ratio: 7, 8\n")
+    message = refused(conf, "axes:\n  vehicle.mass_kg: 240, 250\n  driveline.gear_ratio: 7, 8\n")
     assert (
         "4 points, above the limit of 3 points (max_points in conf/sweep.yaml); a study this big runs only "
         "with max_points: 4 (or more) in its study file" in message
     ), message
-    write_study(conf, "bad", "max_points: 4\naxes:\n  vehicle.mass_kg: 240, 250\n  motor.gear_ratio: 7, 8\n")
+    write_study(conf, "bad", "max_points: 4\naxes:\n  vehicle.mass_kg: 240, 250\n  driveline.gear_ratio: 7, 8\n")
     s, _ = load(conf)
     assert len(s["bad"].points) == 4
 
@@ -454,7 +461,7 @@ def test_a_study_may_name_its_figure_and_table_columns_and_extra_figures(conf):
 
 def test_a_sensitivity_study_draws_its_own_outputs_unless_it_names_figure_columns(conf):
     block = "sensitivity: {method: sobol, n: 8, seed: 1, outputs: [energy_kwh, top_speed_kmh]}\n"
-    bounds = "bounds:\n  vehicle.mass_kg: [240, 300]\n  motor.gear_ratio: [6, 10]\n"
+    bounds = "bounds:\n  vehicle.mass_kg: [240, 300]\n  driveline.gear_ratio: [6, 10]\n"
     write_study(conf, "sens", block + bounds)
     write_study(conf, "sens_named", block + bounds + "figure_columns: [distance_km]\n")
     studies = load(conf)[0]
@@ -481,13 +488,16 @@ def test_a_range_above_the_point_limit_is_refused_before_its_values_are_listed(c
 
 @pytest.mark.parametrize("values", ["6, 6.0", "[6, 6.0]", "8, 8.0, 9"])
 def test_the_same_number_written_twice_on_an_axis_is_refused(conf, values):
-    message = refused(conf, f"axes:\n  motor.gear_ratio: {values}\n")
-    assert "axes.motor.gear_ratio: repeated value(s) ['" in message and "expected each value once" in message
+    message = refused(conf, f"axes:\n  driveline.gear_ratio: {values}\n")
+    assert "axes.driveline.gear_ratio: repeated value(s) ['" in message and "expected each value once" in message
 
 
 def test_a_zip_study_with_the_same_point_written_twice_is_refused(conf):
-    message = refused(conf, "mode: zip\naxes:\n  motor.gear_ratio: 6, 6.0\n  vehicle.mass_kg: 250, 250\n")
-    assert "mode: zip: repeated pair(s) ['motor.gear_ratio=6,vehicle.mass_kg=250 and motor.gear_ratio=6.0," in message
+    message = refused(conf, "mode: zip\naxes:\n  driveline.gear_ratio: 6, 6.0\n  vehicle.mass_kg: 250, 250\n")
+    assert (
+        "mode: zip: repeated pair(s) ['driveline.gear_ratio=6,vehicle.mass_kg=250 and driveline.gear_ratio=6.0,"
+        in message
+    )
 
 
 def test_a_key_given_twice_in_a_study_file_is_refused_naming_both_lines(conf):
@@ -495,3 +505,9 @@ def test_a_key_given_twice_in_a_study_file_is_refused_naming_both_lines(conf):
     assert message.endswith(
         "line 3: key 'vehicle.mass_kg' given again (first at line 2); expected each key once in a mapping"
     )
+
+
+def test_an_axis_on_a_key_the_driveline_holds_now_names_its_key_now(conf):
+    message = refused(conf, "axes:\n  motor.gear_ratio: 6, 8\n")
+    assert "axes.motor.gear_ratio=6: motor.gear_ratio is no longer a key of motor" in message, message
+    assert message.endswith("expected driveline.gear_ratio=6"), message

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import model
-from model import analytics, motor, to_config, vehicle
+from model import analytics, driveline, motor, to_config, vehicle
 from tests.helpers import cfg
 
 
@@ -16,18 +16,6 @@ def c():
 @pytest.fixture(scope="module")
 def vp(c):
     return vehicle.params(c.vehicle, c.surface, c.battery)
-
-
-def test_peak_tractive_force_follows_eq_2a(vp):
-    # 79.22 * 8 * 0.95 / 0.30 = 2006.906 N; the paper prints 2006.2 N.
-    assert vehicle.tractive_force(79.22, 8.0, vp) == pytest.approx(2006.906, abs=1e-3)
-
-
-def test_tractive_force_in_regeneration_carries_the_gear_loss_the_other_way(vp):
-    # the wheel must supply tau*G/(r*eta) for the motor to receive tau
-    assert vehicle.tractive_force(-10.0, 8.0, vp) == pytest.approx(-10.0 * 8.0 / (0.3 * 0.95))
-    f = vehicle.tractive_force(-10.0, 8.0, vp)
-    assert vehicle.motor_torque_for_force(f, 8.0, vp) == pytest.approx(-10.0)
 
 
 def test_grade_force_at_10_degrees_is_459_8_n(vp):
@@ -49,7 +37,7 @@ def _power_limited_top_speed(c):
     v = c.vehicle
     k = 0.5 * v.air_density_kg_m3 * v.drag_coefficient * v.frontal_area_m2
     f_roll = c.surface.rolling_resistance * v.mass_kg * v.gravity_m_s2
-    roots = np.roots([k, 0.0, f_roll, -c.motor.power_max_w * v.transmission_efficiency])
+    roots = np.roots([k, 0.0, f_roll, -c.motor.power_max_w * c.driveline.gear_efficiency])
     return float(max(r.real for r in roots if abs(r.imag) < 1e-9))
 
 
@@ -68,9 +56,9 @@ def test_simulated_top_speed_matches_the_power_balance():
 
 
 def test_top_speed_is_capped_by_the_motor_speed_limit(c, vp):
-    mp = motor.params(c.motor)
-    v_cap = mp.speed_max_rad_s * vp.wheel_radius_m / mp.gear_ratio
-    v_band = mp.speed_band_rad_s * vp.wheel_radius_m / mp.gear_ratio
+    mp, dl = motor.params(c.motor), driveline.params(c.driveline)
+    v_cap = mp.speed_max_rad_s * vp.wheel_radius_m / dl.gear_ratio
+    v_band = mp.speed_band_rad_s * vp.wheel_radius_m / dl.gear_ratio
     v_top = analytics.top_speed_mps(c)
     assert v_cap - v_band < v_top < v_cap
     res = model.simulate(cfg("cycle.breakpoints=[[0,150],[600,150]]", "sim.duration_s=200", "sim.output_dt_s=1.0"))

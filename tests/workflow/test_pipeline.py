@@ -143,7 +143,7 @@ def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
     target = "results/motors/summary.parquet"
     assert snakemake(work, target, conf=conf).returncode == 0
     losses = conf / "motor" / "pmsm_8p4kw_losses.yaml"  # the second point's motor only
-    losses.write_text(losses.read_text() + "gear_ratio: 8.5\n")
+    losses.write_text(losses.read_text() + "rotor_inertia_kg_m2: 0.009\n")
     dry = snakemake(work, "-n", target, conf=conf).stdout
     assert batch_jobs(dry) == 1, dry
     assert re.findall(r"output: (results/motors/batches/\w+\.parquet)$", dry, re.M) == [

@@ -20,7 +20,7 @@ def project_studies():
 def test_the_projects_studies_reproduce_the_papers_sweeps(project_studies):
     s = project_studies
     axis_values = {name: {k: v for k, v in st.axes.items()} for name, st in s.items()}
-    assert axis_values["gear_ratio"] == {"motor.gear_ratio": [6, 7, 8, 9, 10]}
+    assert axis_values["gear_ratio"] == {"driveline.gear_ratio": [6, 7, 8, 9, 10]}
     assert axis_values["vehicle_mass"] == {"vehicle.mass_kg": [240, 255, 270, 285, 300]}
     assert axis_values["battery_config"] == {"battery.modules_in_series": [4, 5, 6]}
     assert s["gear_ratio"].scenario == "endurance_4h"

@@ -57,7 +57,7 @@ def small_conf(tmp_path):
     for path in (conf / "scenario").glob("*.yaml"):
         path.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 20.0", path.read_text()))
     for name, axis in (
-        ("gear_ratio", "motor.gear_ratio: 8"),
+        ("gear_ratio", "driveline.gear_ratio: 8"),
         ("vehicle_mass", "vehicle.mass_kg: 270"),
         ("battery_config", "battery.modules_in_series: 5"),
     ):

@@ -22,7 +22,7 @@ def test_a_tiny_morris_study_runs_from_its_file_to_its_table(tmp_path):
         "description: Tiny screening\nscenario: reference\nin_report: false\n"
         "sensitivity: {method: morris, n: 2, seed: 3, outputs: [energy_kwh, top_speed_kmh]}\n"
         "fixed:\n  sim.duration_s: 60.0\n"
-        "bounds:\n  vehicle.mass_kg: [240, 300]\n  motor.gear_ratio: [6, 10]\n"
+        "bounds:\n  vehicle.mass_kg: [240, 300]\n  driveline.gear_ratio: [6, 10]\n"
     )
     work = tmp_path / "work"
     # Out of the report: the paper rebuild plans none of its jobs.
@@ -38,12 +38,12 @@ def test_a_tiny_morris_study_runs_from_its_file_to_its_table(tmp_path):
     assert list(table.columns) == ["output", "axis", "mu_star", "mu_star_conf", "sigma", "mu", "resolved", "n_needed"]
     assert list(zip(table["output"], table["axis"], strict=True)) == [
         ("energy_kwh", "vehicle.mass_kg"),
-        ("energy_kwh", "motor.gear_ratio"),
+        ("energy_kwh", "driveline.gear_ratio"),
         ("top_speed_kmh", "vehicle.mass_kg"),
-        ("top_speed_kmh", "motor.gear_ratio"),
+        ("top_speed_kmh", "driveline.gear_ratio"),
     ]
     top = table[table["output"] == "top_speed_kmh"].set_index("axis")["mu_star"]
-    assert top["motor.gear_ratio"] > top["vehicle.mass_kg"]  # the gear sets the top speed at the speed limit
+    assert top["driveline.gear_ratio"] > top["vehicle.mass_kg"]  # the gear sets the top speed at the speed limit
     summary = pd.read_parquet(work / "results" / "tiny" / "summary.parquet")
     assert list(summary["point"]) == [f"i={i:04d}" for i in range(6)]
     assert (summary["duration_s"] == 60.0).all()  # the fixed block reached every point
