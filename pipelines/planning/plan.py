@@ -4,23 +4,14 @@ Study files are read and checked when Snakemake parses the workflow; a
 study's points are composed when the first of its jobs is planned. Either
 way a bad study file stops the run before any job starts.
 
-**Handed to the jobs.** A job that runs elsewhere (a cluster node) starts a
-Snakemake of its own, which parses the workflow again and asks its job's
-params: composing the job's study anew, every point of it, in every job. So
-the main Snakemake process writes what it planned of each study, its batches
-and their digests, to a plan file (``.snakemake/ebaja-plan/<study>.<key>.json``,
-``key`` a digest of every file of conf/, the study files among them, and of
-the batch code), and a job's process reads it instead (:class:`Handoff`). A job
-whose conf/ no longer gives the same key plans its study itself, as before;
-either way the batch script checks its points' configs against the digest
-before it runs them.
+**Handed to the jobs.** The main Snakemake process writes what it planned of
+each study to a plan file (pipelines/planning/handoff.py), which a job's own
+Snakemake reads instead of composing the study again.
 """
 
 from __future__ import annotations
 
-import contextlib
 import difflib
-import hashlib
 import json
 import os
 import sys
@@ -32,6 +23,7 @@ from model.schema import ConfigError, plain, read_yaml
 from pipelines.core.paths import TYRE_FIGURE, decision_files, extra_figure_path
 from pipelines.planning import batches
 from pipelines.planning.cache import PlanCache, conf_files
+from pipelines.planning.handoff import Handoff, conf_digest
 from pipelines.schemas import settings as settings_files
 from pipelines.studies.reader import read_study
 from pipelines.studies.study import (
@@ -321,75 +313,6 @@ def check_study_columns(study: Study, columns: list[str]) -> None:
                     + (f" (did you mean {close[0]}?)" if close else "")
                     + f"; expected one of {known}"
                 )
-
-
-def conf_digest(conf_dir: str) -> str:
-    """A digest of every file of a conf/ tree, names and bytes (its study files, groups, scenarios, data)."""
-    h = hashlib.sha256()
-    for root, dirs, files in os.walk(conf_dir):
-        dirs.sort()
-        for name in sorted(files):
-            path = os.path.join(root, name)
-            h.update(os.path.relpath(path, conf_dir).encode() + b"\0")
-            with open(path, "rb") as fh:
-                h.update(hashlib.sha256(fh.read()).digest())
-    return h.hexdigest()
-
-
-class Handoff:
-    """The plan files of one conf/ tree and code: written by the main Snakemake process, read by the jobs'.
-
-    ``write``: the main process (it plans); otherwise a job's process, which reads. A plan file that is
-    missing, unreadable or of another study is as if absent: the reader plans the study itself.
-    """
-
-    FOLDER = os.path.join(".snakemake", "ebaja-plan")
-
-    def __init__(self, conf_dir: str, code: str | None, write: bool, folder: str = FOLDER):
-        self.folder, self.write = folder, write
-        self.key = hashlib.sha256(f"{conf_digest(conf_dir)} {code}".encode()).hexdigest()[:20]
-
-    def path(self, study: str) -> str:
-        return os.path.join(self.folder, f"{study}.{self.key}.json")
-
-    def read(self, study: str) -> dict[str, Any] | None:
-        if self.write:
-            return None
-        try:
-            with open(self.path(study)) as fh:
-                doc = json.load(fh)
-        except (OSError, ValueError):
-            return None
-        if (
-            not isinstance(doc, dict)
-            or doc.get("study") != study
-            or doc.get("key") != self.key
-            or "resources" not in doc
-            or "point_cost_s" not in doc
-        ):
-            return None
-        return doc
-
-    def save(
-        self,
-        study: str,
-        groups: dict[str, tuple[str, ...]],
-        digests: dict[str, str],
-        resources: dict[str, dict[str, int]],
-        point_cost_s: float,
-    ) -> None:
-        """Write the study's plan (main process only), and drop its plan files of other keys."""
-        from model.io import write_json
-
-        if not self.write:
-            return
-        doc = {"study": study, "key": self.key, "batches": {b: list(ids) for b, ids in groups.items()}}
-        write_json({**doc, "digests": digests, "resources": resources, "point_cost_s": point_cost_s}, self.path(study))
-        prefix = f"{study}."
-        for name in os.listdir(self.folder):
-            if name.startswith(prefix) and name.endswith(".json") and name != os.path.basename(self.path(study)):
-                with contextlib.suppress(OSError):  # another run's, already gone
-                    os.remove(os.path.join(self.folder, name))
 
 
 class Studies(dict):

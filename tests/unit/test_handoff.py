@@ -1,4 +1,4 @@
-"""The plan composed once and handed to the jobs (pipelines/planning/plan.py, Handoff): a job's own Snakemake (on a
+"""The plan composed once and handed to the jobs (pipelines/planning/handoff.py, Handoff): a job's own Snakemake (on a
 cluster node) reads its study's batches and digests from the main process's plan file instead of composing
 every point again; a conf/ that changed since gives another key, and the job then plans the study itself."""
 
