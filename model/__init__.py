@@ -94,10 +94,11 @@ def simulate(cfg: Any) -> Result:
 
     Parameters
     ----------
-    cfg : omegaconf.DictConfig, Config or dict
+    cfg : omegaconf.DictConfig, Config, dict or model.configure.Validated
         The whole config, as :func:`compose` gives it. A plain dict or a :class:`Config` is accepted too;
         it is merged onto the schema's defaults, which (unlike ``conf/``) carry no drive cycle, so give the
-        whole config.
+        whole config. Every one is validated, but a ``Validated`` one: a Config that validation passed
+        where it was made (a study's point, by the planner), run as it is.
 
     Returns
     -------

@@ -428,14 +428,63 @@ def _schema_for(cfg: DictConfig) -> DictConfig:
     return base
 
 
+@dataclasses.dataclass(frozen=True)
+class Validated:
+    """A Config that :func:`validate` passed where it was made: :func:`to_config` (and so ``simulate``)
+    takes it as it is, without validating it again. A study's points are validated by the planner
+    (pipelines/studies/study.py, Resolver) and rebuilt by their jobs from its plan file (:func:`from_plan`);
+    any other config, a Config among them, is validated."""
+
+    config: Config
+
+
+def with_value(obj: Any, key: str, value: Any) -> Any:
+    """A copy of a nested config dataclass with one dotted field changed (the rest shared, never mutated)."""
+    head, _, rest = key.partition(".")
+    return dataclasses.replace(obj, **{head: with_value(getattr(obj, head), rest, value) if rest else value})
+
+
+def typed(flat: dict[str, Any]) -> Config:
+    """A Config from its flattened fields ({dotted key: value}, lists whole), typed on the schema (a group
+    with options by its discriminating key), not validated."""
+    nested: dict[str, Any] = {}
+    for key, value in flat.items():
+        *parents, name = key.split(".")
+        node = nested
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[name] = value
+    cfg = OmegaConf.create(nested)
+    return OmegaConf.to_object(OmegaConf.merge(_schema_for(cfg), cfg))
+
+
+def from_plan(bases: dict[str, dict[str, Any]], point: dict[str, Any], built: dict[str, Config]) -> Validated:
+    """A study's point as the planner validated it, from its plan file: its base (``point["base"]``, one of
+    `bases`, flattened) with the values the point sets (``point["set"]``, [key, typed value] pairs), or, for a
+    point not set on its base (``on_base`` false: a base with an interpolation), every field in ``set``.
+    `built` keeps each base typed once per job."""
+    if not point.get("on_base", True):
+        return Validated(typed(dict(point["set"])))
+    name = point["base"]
+    if name not in built:
+        built[name] = typed(bases[name])
+    obj = built[name]
+    for key, value in point["set"]:
+        obj = with_value(obj, key, value)
+    return Validated(obj)
+
+
 def to_config(cfg: Any) -> Config:
-    """Turn a composed Hydra config (DictConfig), a plain dict or a Config into a validated Config."""
+    """Turn a composed Hydra config (DictConfig), a plain dict or a Config into a validated Config
+    (a :class:`Validated` one as it is)."""
+    if isinstance(cfg, Validated):
+        return cfg.config
     if isinstance(cfg, Config):
         return validate(cfg)
     if isinstance(cfg, dict):
         cfg = OmegaConf.create(cfg)
     if not isinstance(cfg, DictConfig):
-        raise ConfigError(f"config: expected a Hydra DictConfig, dict or Config, got {type(cfg).__name__}")
+        raise ConfigError(f"config: expected a Hydra DictConfig, dict, Config or Validated, got {type(cfg).__name__}")
     from omegaconf.errors import MissingMandatoryValue
 
     _refuse_moved_in(cfg)

@@ -1,8 +1,13 @@
 """Rule simulate_batch: run every point of one batch (pipelines/planning/batches.py) in one process.
 
-Imports, numba's compiled loop, Hydra's composition of the base config and
-the provenance are paid once per batch; each point then costs its run and
-its summary. Writes the batch's table (a row per point: its axis values, its
+The points' configs are the planner's: the main Snakemake process composed and validated every point and
+wrote them to the study's plan file (pipelines/planning/handoff.py), so the job rebuilds each from there
+(model.configure.from_plan) and runs it without composing or validating it again. Only a job without that
+file (another conf/ since the plan, a call outside Snakemake) resolves its points itself, and checks them
+against the batch's digest. Imports, numba's compiled loop and the provenance are paid once per batch; each
+point then costs its run and its summary. The axis columns are read from the config that ran.
+
+Writes the batch's table (a row per point: its axis values, its
 summary figures, its config's digest; the base configs and the provenance in
 the Parquet metadata) and, where the study asks (``outputs:``), each point's
 timeseries (its whole config in the metadata, key ``model.config``), its
@@ -22,11 +27,13 @@ from omegaconf import OmegaConf
 
 import model
 from model import closed_form
+from model.configure import Validated, from_plan
 from model.io import write_parquet, write_text
 from pipelines.core import progress, provenance
 from pipelines.planning import batches
+from pipelines.planning.handoff import Handoff
 from pipelines.studies.reader import read_study
-from pipelines.studies.study import Resolver, flatten, sweep_settings
+from pipelines.studies.study import Resolved, Resolver, Study, axis_values, flatten, sweep_settings
 
 log = logging.getLogger("simulate_batch")
 
@@ -59,30 +66,37 @@ def run(
 ) -> None:
     study = read_study(os.path.join(conf_dir, "study", f"{study_name}.yaml"), conf_dir)
     by_id = {p.id: p for p in study.points}
-    missing = [p for p in points if p not in by_id]
     resolver = Resolver(conf_dir)
-    resolved = [] if missing else [resolver.resolve(study, by_id[p]) for p in points]
-    if missing or batches.batch_digest([[r.point.id, r.digest] for r in resolved], study) != digest:
-        raise RuntimeError(
-            f"{study.path}: the study or conf/ changed after this run planned batch {batch} "
-            "(its configs no longer match); run snakemake again, which plans it anew"
-        )
-    base = resolver.composed((f"scenario={study.scenario}",))
-    size = batches.batch_size(study, float(base.sim.duration_s), float(base.sim.output_dt_s), sweep_settings(conf_dir))
-    meter = progress.Progress(
-        study.name, batch, len(points), len(study.points), batches.group(study, size), results=results
-    )
+    handed = Handoff(conf_dir, code, write=False).configs(study_name, batch, points, digest) if code else None
+    if handed is not None and all(p in by_id for p in points):
+        built: dict[str, Any] = {}
+        resolved = [
+            Resolved(
+                by_id[p],
+                from_plan(handed["bases"], handed["points"][p], built).config,
+                handed["points"][p]["base"],
+                handed["point_digests"][p],
+            )
+            for p in points
+        ]
+        groups = handed["batches"]
+        composed = handed["bases"]
+        log.info("batch %s: %d points' configs from the plan file", batch, len(points))
+    else:
+        resolved, groups = resolve_batch(study, batch, points, digest, resolver, conf_dir)
+        composed = {key: flatten(obj) for key, obj in resolver.bases().items()}
+    meter = progress.Progress(study.name, batch, len(points), len(study.points), groups, results=results)
     meta = provenance.as_metadata()  # git and package versions: once per batch
     rows = []
     for i, r in enumerate(resolved):
         try:
-            result = model.simulate(r.config)
+            result = model.simulate(Validated(r.config))  # the planner's, validated: run as it is
         except Exception as exc:  # the whole batch fails, as one job did: say which point
             log.error("%s: point %s failed: %s", study.path, r.point.id, exc)
             raise
         rows.append(
             {
-                **r.point.values,
+                **axis_values(r.point, result.raw.config, resolver.is_group),
                 "point": r.point.id,
                 **point_summary(result),
                 "config_base": r.base,
@@ -92,7 +106,7 @@ def run(
         if study.outputs != "summary":
             write_point_files(study, r, result, os.path.join(results, study.name, r.point.id), meta)
         meter.step(i + 1)
-    bases = {key: flatten(obj) for key, obj in resolver.bases().items() if key in {r.base for r in resolved}}
+    bases = {key: fields for key, fields in composed.items() if key in {r.base for r in resolved}}
     write_parquet(
         pd.DataFrame(rows),
         output,
@@ -112,6 +126,24 @@ def run(
         len(points),
         resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
     )
+
+
+def resolve_batch(
+    study: Study, batch: str, points: list[str], digest: str, resolver: Resolver, conf_dir: str
+) -> tuple[list[Resolved], dict[str, tuple[str, ...]]]:
+    """A batch's points resolved here (no plan file for them), checked against the batch's digest: the
+    configs its plan was made from, or RuntimeError; and the study's batches, for the progress meter."""
+    by_id = {p.id: p for p in study.points}
+    missing = [p for p in points if p not in by_id]
+    resolved = [] if missing else [resolver.resolve(study, by_id[p]) for p in points]
+    if missing or batches.batch_digest([[r.point.id, r.digest] for r in resolved], study) != digest:
+        raise RuntimeError(
+            f"{study.path}: the study or conf/ changed after this run planned batch {batch} "
+            "(its configs no longer match); run snakemake again, which plans it anew"
+        )
+    base = resolver.composed((f"scenario={study.scenario}",))
+    size = batches.batch_size(study, float(base.sim.duration_s), float(base.sim.output_dt_s), sweep_settings(conf_dir))
+    return resolved, batches.group(study, size)
 
 
 def write_point_files(study, r, result: model.Result, folder: str, meta: dict[str, str]) -> None:

@@ -6,6 +6,10 @@ process writes what it planned of each study (pipelines/planning/plan.py: its ba
 ``.snakemake/ebaja-plan/<study>.<key>.json``, ``key`` a digest of every file of conf/ and of the batch
 code, and a job's process reads it instead. A job whose conf/ no longer gives the same key finds no file:
 it plans the study itself.
+
+The file also holds every point's config as the planner validated it (its base's fields, flattened, and the
+values the point sets on it), so a batch job runs those (:meth:`Handoff.configs`, model.configure.from_plan)
+instead of composing and validating its points again.
 """
 
 from __future__ import annotations
@@ -60,9 +64,22 @@ class Handoff:
             or doc.get("key") != self.key
             or "resources" not in doc
             or "point_cost_s" not in doc
+            or not isinstance(doc.get("configs"), dict)
         ):
             return None
         return doc
+
+    def configs(self, study: str, batch: str, points: list[str], digest: str) -> dict[str, Any] | None:
+        """What the plan file hands a batch job: ``points`` (id -> its config's base and values, as
+        model.configure.from_plan takes them), ``point_digests``, ``bases`` (flattened) and ``batches`` (the
+        study's, id -> point ids); None unless the file plans this batch with these points and this digest."""
+        doc = self.read(study)
+        if doc is None or doc["digests"].get(batch) != digest or doc["batches"].get(batch) != list(points):
+            return None
+        configs = doc["configs"]
+        if not all(p in configs.get("points", {}) and p in configs.get("point_digests", {}) for p in points):
+            return None
+        return {**configs, "batches": doc["batches"]}
 
     def save(
         self,
@@ -71,14 +88,18 @@ class Handoff:
         digests: dict[str, str],
         resources: dict[str, dict[str, int]],
         point_cost_s: float,
+        configs: dict[str, Any] | None = None,
     ) -> None:
-        """Write the study's plan (main process only), and drop its plan files of other keys."""
-        from model.io import write_json
+        """Write the study's plan (main process only), and drop its plan files of other keys. configs: its
+        points' (``points``, ``point_digests``) and their bases' (``bases``), for the batch jobs (configs)."""
+        from model.io import write_text
 
         if not self.write:
             return
         doc = {"study": study, "key": self.key, "batches": {b: list(ids) for b, ids in groups.items()}}
-        write_json({**doc, "digests": digests, "resources": resources, "point_cost_s": point_cost_s}, self.path(study))
+        doc.update(digests=digests, resources=resources, point_cost_s=point_cost_s, configs=configs or {})
+        # compact: a 10,000-point study's configs; NaN and inf kept (a job's Python reads them back)
+        write_text(json.dumps(doc, separators=(",", ":")), self.path(study))
         prefix = f"{study}."
         for name in os.listdir(self.folder):
             if name.startswith(prefix) and name.endswith(".json") and name != os.path.basename(self.path(study)):

@@ -473,7 +473,8 @@ class Plan:
         if self.cache is None:
             return None
         if study not in self._cached:
-            self._cached[study] = self.cache.get(study)
+            found = self.cache.get(study)
+            self._cached[study] = found if found is not None and "configs" in found else None
         return self._cached[study]
 
     def batches(self, study: str) -> dict[str, tuple[str, ...]]:
@@ -535,13 +536,27 @@ class Plan:
             if cached is not None:
                 groups = self.batches(study)
                 self._planned[study] = StudyPlan(
-                    s, groups, cached["point_digests"], cached["digests"], cached["bases"], cached["columns"]
+                    s,
+                    groups,
+                    cached["point_digests"],
+                    cached["digests"],
+                    cached["bases"],
+                    cached["columns"],
+                    cached["configs"],
                 )
             else:
                 self._planned[study] = self._plan(s)
-            groups, digests = self._planned[study].batches, self._planned[study].digests
+            planned = self._planned[study]
+            groups, digests = planned.batches, planned.digests
             if self.handoff is not None:
-                self.handoff.save(study, groups, digests, self._resources[study], self._point_cost_s[study])
+                self.handoff.save(
+                    study,
+                    groups,
+                    digests,
+                    self._resources[study],
+                    self._point_cost_s[study],
+                    {"bases": planned.bases, "points": planned.configs, "point_digests": planned.point_digests},
+                )
             if self.code_digest is not None and (self.handoff is None or self.handoff.write):
                 recorded = {b: batches.read_recorded(batches.batch_path(study, b)) for b in groups}
                 line = batches.changes(s, groups, digests, self._planned[study].bases, self.code_digest, recorded)
@@ -565,7 +580,8 @@ class Plan:
         for r in resolved.values():
             columns.update(dict.fromkeys(batches.point_columns(r.config)))
         point_digests = {p: r.digest for p, r in resolved.items()}
-        planned = StudyPlan(s, groups, point_digests, digests, bases, tuple(columns))
+        configs = {p: r.handed() for p, r in resolved.items()}
+        planned = StudyPlan(s, groups, point_digests, digests, bases, tuple(columns), configs)
         try:
             check_study_columns(s, list(planned.columns))
         except StudyError as exc:
@@ -583,6 +599,7 @@ class Plan:
             "digests": planned.digests,
             "bases": planned.bases,
             "columns": planned.columns,
+            "configs": planned.configs,
         }
 
     def _inputs(self, s: Study, used: set[str], resolved: Iterable[Resolved]) -> list[str]:
@@ -746,3 +763,5 @@ class StudyPlan:
     digests: dict[str, str]  # batch id -> batch digest
     bases: dict[str, dict[str, Any]]  # base overrides -> its flattened config
     columns: tuple[str, ...]  # the summary's columns (Plan.summary_columns)
+    # point id -> what its plan file hands its job: its base and the values it sets (Resolved.handed)
+    configs: dict[str, dict[str, Any]]

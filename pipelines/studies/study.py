@@ -351,6 +351,27 @@ class Resolved:
     config: Any  # model.config.Config, validated
     base: str  # the Hydra overrides of its base config (scenario and group choices), e.g. "scenario=reference"
     digest: str  # sha256 of the point's whole config: equal digests, equal configs
+    # What the point sets on its base, as the config holds it: (dotted key, typed value) pairs; a point
+    # of a base with an interpolation (on_base False): every field of its config.
+    values: tuple[tuple[str, Any], ...] = ()
+    on_base: bool = True
+
+    def handed(self) -> dict[str, Any]:
+        """The point as its plan file hands it to its job (model.configure.from_plan rebuilds it)."""
+        return {"base": self.base, "on_base": self.on_base, "set": [list(kv) for kv in self.values]}
+
+
+def axis_values(point: Point, config: Any, is_group: Callable[[str], bool]) -> dict[str, Any]:
+    """A point's axis columns, from the config that ran: a key's value as the config holds it (6.0 of a
+    float key written 6 in the study file); a group's option (``surface: dry_dirt``), which chose its file."""
+    out = {}
+    for key, value in point.values.items():
+        if not is_group(key):
+            value = config
+            for part in key.split("."):
+                value = getattr(value, part)
+        out[key] = value
+    return out
 
 
 def flatten(obj: Any, prefix: str = "") -> dict[str, Any]:
@@ -367,13 +388,6 @@ def flatten(obj: Any, prefix: str = "") -> dict[str, Any]:
 
 def _digest(items: Any) -> str:
     return hashlib.sha256(json.dumps(items, sort_keys=True, default=repr).encode()).hexdigest()
-
-
-def _replace(obj: Any, parts: list[str], value: Any) -> Any:
-    """A copy of a nested dataclass with one dotted field changed (the rest shared, never mutated)."""
-    if len(parts) == 1:
-        return dataclasses.replace(obj, **{parts[0]: value})
-    return dataclasses.replace(obj, **{parts[0]: _replace(getattr(obj, parts[0]), parts[1:], value)})
 
 
 def _has_interpolation(node: Any) -> bool:
@@ -505,10 +519,11 @@ class Resolver:
 
     def resolve(self, study: Study, point: Point) -> Resolved:
         """One point, validated (raises StudyError naming the file, the point and the key)."""
-        from model.configure import to_config, validate
+        from model.configure import to_config, validate, with_value
         from model.schema import ConfigError
 
         overrides, scalars = self._split(study, point)
+        on_base = True
         try:
             if self._interpolated(study, overrides):
                 cfg = self._composed_base(study, overrides).copy()
@@ -517,7 +532,9 @@ class Resolver:
                 if study.outputs == "cells":
                     cfg.sim.record_cells = True
                 obj = to_config(cfg)
-                digest = _digest(flatten(obj))
+                whole = flatten(obj)
+                digest = _digest(whole)
+                values, on_base = tuple(whole.items()), False
             else:
                 base = self._object(study, point, overrides)
                 typed = [(k, self._typed_value(study, overrides, k, v)) for k, v in scalars]
@@ -525,11 +542,12 @@ class Resolver:
                     typed.append(("sim.record_cells", True))  # what the study asked to be written
                 obj = base
                 for key, value in typed:
-                    obj = _replace(obj, key.split("."), value)
+                    obj = with_value(obj, key, value)
                 # a base whose every field is in range needs only the point's keys walked
                 obj = validate(obj, changed=[k for k, _ in typed] if self._base_in_range(overrides, base) else None)
                 typed.sort()
                 digest = _digest([self._base_digest(overrides, base, tuple(k for k, _ in typed)), typed])
+                values = tuple(typed)
         except ConfigError as exc:
             keys = ", ".join(f"{study.section(k)}.{k}" for k in {**study.fixed, **point.values}) or "scenario"
             raise StudyError(f"{study.path}: point {point.id} ({keys}): {exc}") from None
@@ -547,7 +565,7 @@ class Resolver:
         files = data_files(obj)
         if files:  # a point reruns when a file its config names changes, not only when the name does
             digest = _digest([digest, [self._file_digest(path) for path in files]])
-        return Resolved(point=point, config=obj, base=",".join(overrides), digest=digest)
+        return Resolved(point, obj, ",".join(overrides), digest, values, on_base)
 
     def _base_in_range(self, overrides: tuple[str, ...], base: Any) -> bool:
         """Whether every field of a base is within its bounds (once per base; a point may mend one that is not)."""

@@ -88,3 +88,82 @@ def test_a_new_plan_replaces_the_study_plan_files_of_other_keys(conf, tmp_path):
     again = main_plan(conf, folder)
     again.planned("tiny")
     assert os.listdir(folder) == [os.path.basename(again.handoff.path("tiny"))]
+
+
+# ---- the batch job runs the configs the plan file hands it
+
+SHORT = "scenario: reference\nbatch_size: 1\nfixed:\n  sim.duration_s: 5\naxes:\n  driveline.gear_ratio: 6, 9\n"
+
+
+def planned_study(conf, tmp_path, monkeypatch, text=SHORT, name="gears"):
+    """A study planned by a main process whose plan file a job in tmp_path/work finds."""
+    with open(os.path.join(conf, "study", f"{name}.yaml"), "w") as fh:
+        fh.write(text)
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    main = plan.Plan.load(conf)
+    main.handoff = plan.Handoff(conf, CODE, write=True)  # its folder under the working directory, as a job's
+    return main, {b: main.batch_digest(name, b) for b in main.batches(name)}
+
+
+def test_each_point_rebuilt_from_the_plan_file_is_the_config_the_planner_validated(conf, tmp_path, monkeypatch):
+    from model.configure import from_plan
+
+    text = "scenario: reference\naxes:\n  driveline.gear_ratio: 6, 9\n  motor: pmsm_8p4kw, pmsm_8p4kw_map\n"
+    main, _ = planned_study(conf, tmp_path, monkeypatch, text)
+    batch = next(iter(main.batches("gears")))
+    points = list(main.batches("gears")[batch])
+    handed = plan.Handoff(conf, CODE, write=False).configs("gears", batch, points, main.batch_digest("gears", batch))
+    resolver, study = Resolver(conf), main.studies["gears"]
+    built = {}
+    for p in study.points:
+        rebuilt = from_plan(handed["bases"], handed["points"][p.id], built).config
+        assert rebuilt == resolver.resolve(study, p).config, p.id
+
+
+def test_a_batch_job_runs_the_plan_files_configs_composing_and_validating_none(conf, tmp_path, monkeypatch):
+    import pandas as pd
+
+    import model.configure
+    from pipelines.jobs import simulate_batch
+
+    main, digests = planned_study(conf, tmp_path, monkeypatch)
+
+    def refused(*args, **kwargs):
+        raise AssertionError("a batch job with its plan file composed or validated a point")
+
+    for name in ("resolve", "composed"):
+        monkeypatch.setattr(Resolver, name, refused)
+    monkeypatch.setattr(model.configure, "validate", refused)
+    for batch, digest in digests.items():
+        out = str(tmp_path / f"{batch}.parquet")
+        simulate_batch.run(conf, "gears", batch, list(main.batches("gears")[batch]), digest, out, code=CODE)
+        assert len(pd.read_parquet(out)) == 1
+
+
+def test_a_batch_job_records_its_axis_columns_from_the_config_that_ran(conf, tmp_path, monkeypatch):
+    import pandas as pd
+
+    from pipelines.jobs import simulate_batch
+
+    main, digests = planned_study(conf, tmp_path, monkeypatch)
+    batch = next(b for b, ids in main.batches("gears").items() if ids == ("driveline.gear_ratio=6",))
+    out = str(tmp_path / "b.parquet")
+    simulate_batch.run(conf, "gears", batch, ["driveline.gear_ratio=6"], digests[batch], out, code=CODE)
+    value = pd.read_parquet(out)["driveline.gear_ratio"].iloc[0]
+    assert (value, type(value).__name__) == (6.0, "float64")  # the study file says 6 (int); the config holds 6.0
+
+
+def test_a_batch_job_without_its_plan_file_resolves_its_points_and_runs_the_same(conf, tmp_path, monkeypatch):
+    import pandas as pd
+
+    from pipelines.jobs import simulate_batch
+
+    main, digests = planned_study(conf, tmp_path, monkeypatch)
+    batch, digest = next(iter(digests.items()))
+    points = list(main.batches("gears")[batch])
+    handed, resolved = str(tmp_path / "handed.parquet"), str(tmp_path / "resolved.parquet")
+    simulate_batch.run(conf, "gears", batch, points, digest, handed, code=CODE)
+    simulate_batch.run(conf, "gears", batch, points, digest, resolved, code="another-code")  # no such plan file
+    pd.testing.assert_frame_equal(pd.read_parquet(handed), pd.read_parquet(resolved))
