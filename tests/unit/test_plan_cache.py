@@ -55,6 +55,7 @@ def plan_of(p, study):
         "digests": s.digests,
         "bases": s.bases,
         "columns": s.columns,
+        "configs": s.configs,  # what the plan file hands the batch jobs
         "resources": p._resources[study],
         "point_cost_s": p._point_cost_s[study],
         "summary_columns": p.summary_columns(study),
