@@ -106,6 +106,19 @@ def test_app_refuses_an_objective_that_is_not_a_figure_before_it_runs(tmp_path):
     assert not (tmp_path / "run" / "summary.json").exists()
 
 
+def test_app_refuses_the_motors_old_gear_key_naming_the_drivelines(tmp_path):
+    proc = subprocess.run(
+        [sys.executable, "-m", "model", f"hydra.run.dir={tmp_path / 'run'}", "motor.gear_ratio=9"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": ROOT},
+    )
+    assert proc.returncode != 0 and "Traceback" not in proc.stderr
+    assert "override motor.gear_ratio=9: " in proc.stderr and "expected driveline.gear_ratio=9" in proc.stderr
+    assert not (tmp_path / "run").exists()
+
+
 def test_an_event_run_logs_its_event_figures_and_no_tracking_error(tmp_path):
     proc = subprocess.run(
         [sys.executable, "-m", "model", f"hydra.run.dir={tmp_path / 'run'}", "scenario=acceleration"],
