@@ -24,7 +24,7 @@ from model.cycle import DriveCycle  # noqa: E402
 from model.io import atomic_path, write_csv  # noqa: E402
 from model.units import KMH_PER_MPS  # noqa: E402
 from pipelines.core.paths import figure_data_path  # noqa: E402
-from pipelines.studies.study import format_value  # noqa: E402
+from pipelines.studies.study import format_value, id_texts  # noqa: E402
 
 STYLE = {
     "figure.figsize": (8.0, 3.6),
@@ -421,6 +421,18 @@ def _figure_legend(fig, grid) -> None:
         fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=ncol, fontsize=8)
 
 
+def grid_labels(df: pd.DataFrame, key: str) -> list[str]:
+    """A grid axis's values in order, each labelled as the study file writes it (its points' ids: 240, where
+    the summary holds the 240.0 that ran); a table without point ids: each value's own text."""
+    values = sorted(set(df[key]))
+    if "point" not in df.columns:
+        return [format_value(v) for v in values]
+    texts: dict[Any, str] = {}
+    for value, point in zip(df[key], df["point"], strict=True):
+        texts.setdefault(value, id_texts(point).get(key, format_value(value)))
+    return [texts[v] for v in values]
+
+
 def _axis_ticks(ax, which: str, values: list[Any]) -> None:
     """Every value of an axis as a tick at its index (heat maps, categorical axes)."""
     labels = [format_value(v.item() if hasattr(v, "item") else v) for v in values]
@@ -550,7 +562,7 @@ def draw_study_figure(
         if ticks is not None:
             _axis_ticks(ax, "x", ticks)
         elif mode in ("product", "zip") and len(set(xs)) <= 12:  # a grid's values; a sample's are not round
-            ax.set_xticks(sorted(set(xs)), [format_value(v) for v in sorted(set(df[layout.x]))])
+            ax.set_xticks(sorted(set(xs)), grid_labels(df, layout.x))
     _figure_legend(fig, used)
     fig.suptitle(title, fontsize=11)
     return fig

@@ -215,6 +215,14 @@ def check_key(path: str, key: str) -> None:
         )
 
 
+def id_texts(point_id: str) -> dict[str, str]:
+    """The inverse of a point id: each axis key's value as the id writes it, the study file's text
+    (``vehicle.mass_kg=240`` gives 240 where the config that ran holds 240.0)."""
+    if point_id == BASE_POINT:
+        return {}
+    return dict(part.partition("=")[::2] for part in point_id.split(","))
+
+
 def is_path_key(key: str | None) -> bool:
     """A key that names a file (``cycle.path``, any ``*.path``): its values are paths, not id text."""
     return key is not None and key.rpartition(".")[2] == "path"

@@ -501,3 +501,13 @@ def test_a_grid_axis_of_few_values_gets_a_tick_per_value():
     df = pd.DataFrame({"driveline.gear_ratio": [6.0, 7.5, 9.0], "energy_kwh": [0.07, 0.05, 0.06]})
     fig = draw(df, ["driveline.gear_ratio"], ["energy_kwh"])
     assert [t.get_text() for t in panels(fig)[0].get_xticklabels()] == ["6.0", "7.5", "9.0"]
+
+
+def test_a_grid_axis_is_labelled_as_its_study_file_writes_it_not_as_the_config_holds_it():
+    from pipelines.reporting.figures import grid_labels
+
+    df = pd.DataFrame(
+        {"vehicle.mass_kg": [255.0, 240.0], "point": ["vehicle.mass_kg=255", "vehicle.mass_kg=240"]}
+    )  # the summary holds the config's 240.0; the study file and the ids say 240
+    assert grid_labels(df, "vehicle.mass_kg") == ["240", "255"]
+    assert grid_labels(df.drop(columns="point"), "vehicle.mass_kg") == ["240.0", "255.0"]

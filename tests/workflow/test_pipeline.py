@@ -74,7 +74,7 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
 
     summary = pd.read_parquet(work / "results" / "tiny" / "summary.parquet")
     assert list(summary["vehicle.mass_kg"]) == [250, 290]
-    assert summary["vehicle.mass_kg"].dtype.kind == "i"
+    assert summary["vehicle.mass_kg"].dtype.kind == "f"  # the config's float that ran, not the file's int
     assert list(summary["point"]) == ["vehicle.mass_kg=250", "vehicle.mass_kg=290"]
     assert summary["energy_kwh"].iloc[1] > summary["energy_kwh"].iloc[0]  # heavier costs more
     assert summary["grade_force_15deg_n"].iloc[1] > summary["grade_force_15deg_n"].iloc[0]
