@@ -74,7 +74,7 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
 
     summary = pd.read_parquet(work / "results" / "tiny" / "summary.parquet")
     assert list(summary["vehicle.mass_kg"]) == [250, 290]
-    assert summary["vehicle.mass_kg"].dtype.kind == "i"
+    assert summary["vehicle.mass_kg"].dtype.kind == "f"  # the config's float that ran, not the file's int
     assert list(summary["point"]) == ["vehicle.mass_kg=250", "vehicle.mass_kg=290"]
     assert summary["energy_kwh"].iloc[1] > summary["energy_kwh"].iloc[0]  # heavier costs more
     assert summary["grade_force_15deg_n"].iloc[1] > summary["grade_force_15deg_n"].iloc[0]
@@ -143,7 +143,7 @@ def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
     target = "results/motors/summary.parquet"
     assert snakemake(work, target, conf=conf).returncode == 0
     losses = conf / "motor" / "pmsm_8p4kw_losses.yaml"  # the second point's motor only
-    losses.write_text(losses.read_text() + "gear_ratio: 8.5\n")
+    losses.write_text(losses.read_text() + "rotor_inertia_kg_m2: 0.009\n")
     dry = snakemake(work, "-n", target, conf=conf).stdout
     assert batch_jobs(dry) == 1, dry
     assert re.findall(r"output: (results/motors/batches/\w+\.parquet)$", dry, re.M) == [
