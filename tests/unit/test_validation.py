@@ -143,20 +143,8 @@ def sloped_cell_test(b, capacity_scale, cutoff_v):
     )
 
 
-def test_the_capacity_matched_diagnostic_finds_the_capacity_a_test_was_made_with(flat_cell):
-    cell = dataclasses.replace(flat_cell.cell, ocv_v=[3.0, 4.2])
-    b = dataclasses.replace(flat_cell, cell=cell, soc_initial=1.0)
-    v = validation.ValidationSettings(
-        name="made",
-        description="made by the model",
-        data=validation.MeasuredFile(path="made-by-the-model.csv", format="none"),
-        cell="flat",
-        thermal="isothermal",
-        arrangement=validation.Arrangement(modules_in_series=1, cells_in_series=1, cells_in_parallel=1),
-        cutoff_v=3.3,
-        rest_min_s=10.0,
-        overrun_s=600.0,
-    )
+def test_the_capacity_matched_diagnostic_finds_the_capacity_a_test_was_made_with(sloped_cell):
+    b, v = sloped_cell, made_settings()
     test = sloped_cell_test(b, 1.03, v.cutoff_v)
     found = validation.rested_discharges(test, v.rest_min_s)
     unmatched = validation.summarise([validation.replay_discharge(b, test, *found[0], v, None)], False, False)
