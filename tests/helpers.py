@@ -118,6 +118,18 @@ def refused(conf, text):
     return message
 
 
+def app(run_dir, *overrides, check: bool = False) -> subprocess.CompletedProcess:
+    """``python -m model`` as a user runs it, writing into run_dir (hydra.run.dir), its output as text."""
+    return subprocess.run(
+        [sys.executable, "-m", "model", f"hydra.run.dir={run_dir}", *overrides],
+        cwd=ROOT,
+        check=check,
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": ROOT},
+    )
+
+
 def snakemake(workdir, *args, conf=None):
     """Run the project's Snakefile in `workdir` on 2 cores (with another conf tree if given)."""
     cmd = [

@@ -1,14 +1,10 @@
 """Bad input stops before any work, naming the key, the value and what was expected."""
 
-import os
-import subprocess
-import sys
-
 import pytest
 
 import model
 from model import ConfigError, to_config
-from tests.helpers import ROOT, cfg
+from tests.helpers import app, cfg
 
 
 def test_default_config_holds_the_papers_modified_values():
@@ -84,13 +80,7 @@ def test_cycle_file_with_missing_columns_is_named(tmp_path):
 
 def test_app_exits_with_the_error_before_writing_anything(tmp_path):
     out = tmp_path / "run"
-    proc = subprocess.run(
-        [sys.executable, "-m", "model", f"hydra.run.dir={out}", "vehicle.mass_kg=-1"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        env={**os.environ, "PYTHONPATH": ROOT},
-    )
+    proc = app(out, "vehicle.mass_kg=-1")
     assert proc.returncode == 2
     assert "vehicle.mass_kg=-1.0: expected a value > 0" in proc.stderr + proc.stdout
     assert not (out / "timeseries.parquet").exists() and not (out / "summary.json").exists()

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from model.io import TEMP_SUFFIX, read_metadata
-from tests.helpers import ROOT
+from tests.helpers import ROOT, app
 
 SUMMARY_KEYS = [
     "energy_kwh",
@@ -34,22 +34,7 @@ SUMMARY_KEYS = [
 @pytest.fixture(scope="module")
 def run_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("app") / "run"
-    subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "model",
-            f"hydra.run.dir={out}",
-            "sim.duration_s=120",
-            "sim.record_cells=true",
-            "sim.output_dt_s=1.0",
-            "vehicle.mass_kg=285",
-        ],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        env={**os.environ, "PYTHONPATH": ROOT},
-    )
+    app(out, "sim.duration_s=120", "sim.record_cells=true", "sim.output_dt_s=1.0", "vehicle.mass_kg=285", check=True)
     return out
 
 
@@ -92,13 +77,7 @@ def test_app_leaves_no_temporary_files(run_dir):
 
 
 def test_app_refuses_an_objective_that_is_not_a_figure_before_it_runs(tmp_path):
-    proc = subprocess.run(
-        [sys.executable, "-m", "model", f"hydra.run.dir={tmp_path / 'run'}", "objective.key=energy_kw"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        env={**os.environ, "PYTHONPATH": ROOT},
-    )
+    proc = app(tmp_path / "run", "objective.key=energy_kw")
     assert proc.returncode == 2
     assert "objective.key='energy_kw': not a numeric figure of this run's summary (did you mean energy_kwh?)" in (
         proc.stdout + proc.stderr
@@ -107,26 +86,14 @@ def test_app_refuses_an_objective_that_is_not_a_figure_before_it_runs(tmp_path):
 
 
 def test_app_refuses_the_motors_old_gear_key_naming_the_drivelines(tmp_path):
-    proc = subprocess.run(
-        [sys.executable, "-m", "model", f"hydra.run.dir={tmp_path / 'run'}", "motor.gear_ratio=9"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        env={**os.environ, "PYTHONPATH": ROOT},
-    )
+    proc = app(tmp_path / "run", "motor.gear_ratio=9")
     assert proc.returncode != 0 and "Traceback" not in proc.stderr
     assert "override motor.gear_ratio=9: " in proc.stderr and "expected driveline.gear_ratio=9" in proc.stderr
     assert not (tmp_path / "run").exists()
 
 
 def test_an_event_run_logs_its_event_figures_and_no_tracking_error(tmp_path):
-    proc = subprocess.run(
-        [sys.executable, "-m", "model", f"hydra.run.dir={tmp_path / 'run'}", "scenario=acceleration"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        env={**os.environ, "PYTHONPATH": ROOT},
-    )
+    proc = app(tmp_path / "run", "scenario=acceleration")
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
     assert "acceleration: time_to_30_48m_s" in out
