@@ -120,9 +120,7 @@ RULE_RESOURCES = PLAN.rule_resources()
 # (Snakemake also reruns a job whose script file is newer than its outputs, its own check for
 # script:; git rewrites a file only when its content changes, so that adds no rerun the digest would not.)
 CODE = {
-    os.path.splitext(name)[0]: CACHE.code_digest(
-        os.path.join(ROOT, "pipelines", "scripts", name)
-    )
+    os.path.splitext(name)[0]: CACHE.code_digest(os.path.join(ROOT, "pipelines", "scripts", name))
     for name in sorted(os.listdir(os.path.join(ROOT, "pipelines", "scripts")))
     if name.endswith(".py")
 }
