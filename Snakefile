@@ -55,6 +55,7 @@ from pipelines.planning.cache import PlanCache  # noqa: E402
 from pipelines.planning.plan import (
     PAPER_TABLES,
     SCOPE_FIGURES,
+    READABLE_OUTPUTS,
     DamagedOutput,
     Handoff,
     Plan,
@@ -93,7 +94,7 @@ PLAN.on_error = lambda exc: sys.exit(f"Study error: {exc}")
 REBUILD = []
 if workflow.is_main_process:
     try:
-        for path, why in remove_damaged(existing_outputs(list(PLAN.studies))):
+        for path, why in remove_damaged(existing_outputs(list(PLAN.studies)), record=READABLE_OUTPUTS):
             print(f"removed a damaged output, this call rebuilds it: {path} ({why})", file=sys.stderr)
             REBUILD.append(path)
     except DamagedOutput as exc:

@@ -44,6 +44,7 @@ __all__ = [
     "PAPER_TABLES",
     "damage",
     "remove_damaged",
+    "READABLE_OUTPUTS",
     "DamagedOutput",
     "missing_report_inputs",
     "DAMAGED_FIX",
@@ -112,12 +113,43 @@ class DamagedOutput(RuntimeError):
     """A damaged output that could not be removed; the message names it and the fix."""
 
 
-def remove_damaged(paths: list[str]) -> list[tuple[str, str]]:
-    """Delete the existing outputs among `paths` that cannot be read; (path, why) of each."""
+# Where the last check keeps the outputs it found readable, by size and modification time: the next call reads
+# only what changed since (a cut file has another size; a file written again, another time).
+READABLE_OUTPUTS = os.path.join(".cache", "ebaja-plan", "readable-outputs.json")
+
+
+def _readable_record(path: str | None) -> dict[str, list[int]]:
+    if path is None:
+        return {}
+    try:
+        with open(path) as fh:
+            record = json.load(fh)
+    except (OSError, ValueError):
+        return {}  # none yet, or damaged: every output is read
+    return record if isinstance(record, dict) else {}
+
+
+def remove_damaged(paths: list[str], record: str | None = None) -> list[tuple[str, str]]:
+    """Delete the existing outputs among `paths` that cannot be read; (path, why) of each.
+
+    With `record` (a JSON file), an output whose size and modification time are those it had when a call last
+    found it readable is not read again, and the record is rewritten (whole, by a rename) when it changed."""
+    import stat
+
+    seen = _readable_record(record)
+    readable: dict[str, list[int]] = {}
     removed = []
     for path in paths:
-        why = damage(path) if os.path.isfile(path) else None
+        try:
+            st = os.stat(path)
+        except OSError:
+            continue
+        if not stat.S_ISREG(st.st_mode):
+            continue
+        mark = [st.st_size, st.st_mtime_ns]
+        why = None if seen.get(path) == mark else damage(path)
         if why is None:
+            readable[path] = mark
             continue
         try:
             os.remove(path)
@@ -127,6 +159,15 @@ def remove_damaged(paths: list[str]) -> list[tuple[str, str]]:
                 "delete it by hand and run snakemake again"
             ) from None
         removed.append((path, why))
+    if record is not None and readable != seen:
+        from model.io import atomic_path
+
+        try:
+            os.makedirs(os.path.dirname(record) or ".", exist_ok=True)
+            with atomic_path(record) as tmp, open(tmp, "w") as fh:
+                json.dump(readable, fh, sort_keys=True)
+        except OSError:
+            pass  # a record that cannot be written only costs the next call the reading
     return removed
 
 
