@@ -10,11 +10,13 @@ import secrets
 import socket
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
+if TYPE_CHECKING:
+    import pandas as pd
+
+# pandas and pyarrow are imported where a table is written or read: the Snakefile imports this module to
+# clear stale temporaries, and a Snakemake call that writes no table should not pay for them.
 
 TEMP_SUFFIX = ".tmp"
 # A temporary's name: .<output name>.<host>.<pid>.<random>.tmp. The host makes the pid meaningful on a
@@ -119,6 +121,9 @@ def remove_stale_temporaries(
 
 def write_parquet(df: pd.DataFrame, path: str, metadata: dict[str, str] | None = None) -> None:
     """Parquet with extra key-value metadata in the schema (e.g. the resolved config)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
     table = pa.Table.from_pandas(df, preserve_index=False)
     meta = dict(table.schema.metadata or {})
     meta.update({k.encode(): v.encode() for k, v in (metadata or {}).items()})
@@ -128,6 +133,8 @@ def write_parquet(df: pd.DataFrame, path: str, metadata: dict[str, str] | None =
 
 
 def read_metadata(path: str) -> dict[str, str]:
+    import pyarrow.parquet as pq
+
     meta = pq.read_schema(path).metadata or {}
     return {k.decode(): v.decode() for k, v in meta.items() if not k.startswith(b"pandas")}
 

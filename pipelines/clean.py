@@ -27,7 +27,7 @@ from pipelines.core.names import NAME, name_problem
 from pipelines.core.paths import ROOT
 from pipelines.planning.cache import FOLDER as CACHE_FOLDER
 from pipelines.planning.cache import SUFFIX as CACHE_SUFFIX
-from pipelines.repro.check import read_baseline_studies
+from pipelines.repro.baseline import read_baseline_studies
 
 # What names a report file of a study or a decision: report/{tables,figures,figures/data}/<prefix><name>.*
 REPORT_PREFIXES = ("study_", "sensitivity_", "decision_")

@@ -1,11 +1,16 @@
 """Rule report: report/README.md, every table and figure with its caption and how to rerun it."""
 
-import os
-from typing import Any
+from __future__ import annotations
 
-import pandas as pd
+import os
+from typing import TYPE_CHECKING, Any
 
 from model.io import write_text
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+# pandas is imported where a table is read: the Snakefile imports this module for the captions, on every call.
 
 RERUN = """\
 ```bash
@@ -122,6 +127,8 @@ def study_sections(
 def decision_sections(decisions: dict[str, dict[str, Any]], tables: dict[str, str], level: str = "###") -> list[str]:
     """A section per decision: what it decides, the recommendation and why (from its table), its figure, its
     front (the non-dominated rows and the paper's design) and a link to the whole table."""
+    import pandas as pd
+
     from pipelines.analysis.decision import Decision, against_paper, decision_text, front_table
     from pipelines.reporting.tables import markdown
 
@@ -342,6 +349,8 @@ def run(
 ) -> None:
     """Rule report: README.md with the paper's part and the baseline's studies and decisions, user_studies.md
     with the others. decision_tables: report/tables/decision_<name>.csv of each of `decisions`."""
+    import pandas as pd
+
     from pipelines.core.paths import by_stem
     from pipelines.schemas.settings import load_report
 

@@ -8,7 +8,7 @@
 
 from pipelines.core.handed import hand_over  # noqa: E402
 from pipelines.core.paths import TYRE_FIGURE, decision_files  # noqa: E402
-from pipelines.repro.check import read_baseline_studies  # noqa: E402
+from pipelines.repro.baseline import read_baseline_studies  # noqa: E402
 from pipelines.reporting.report import USER_STUDIES, study_caption, study_info, table_title  # noqa: E402
 
 # The studies the committed baseline covers (conf/repro.yaml; absent: every study): README.md

@@ -28,3 +28,39 @@ def test_the_graph_resolves_relative_imports_in_subpackages(tmp_path):
     (tmp_path / "pipelines" / "studies" / "study.py").write_text("x = 1\n")
     g = import_graph.graph(str(tmp_path))
     assert g["pipelines.planning.plan"] == {"pipelines.studies.study"}
+
+
+# What the Snakefile and its rules import as they parse, on every Snakemake call, must not pull in the
+# libraries that only jobs need: each costs a no-op call a few tenths of a second.
+JOB_ONLY = ("pandas", "pyarrow", "matplotlib", "scipy", "numba", "hydra", "SALib")
+
+
+def _workflow_imports() -> list[str]:
+    import glob
+    import os
+    import re
+
+    from tests.helpers import ROOT
+
+    names = set()
+    for path in [os.path.join(ROOT, "Snakefile"), *glob.glob(os.path.join(ROOT, "pipelines", "rules", "*.smk"))]:
+        with open(path) as fh:
+            names |= set(re.findall(r"^from ((?:model|pipelines)[\w.]*) import", fh.read(), flags=re.M))
+    return sorted(names)
+
+
+def test_parsing_the_workflow_imports_none_of_the_libraries_only_jobs_need():
+    import subprocess
+    import sys
+
+    from tests.helpers import ROOT
+
+    modules = _workflow_imports()
+    assert "pipelines.planning.plan" in modules, modules  # the scan found the Snakefile's imports
+    code = (
+        "import importlib, sys\n"
+        f"for m in {modules!r}: importlib.import_module(m)\n"
+        f"print(sorted({{n.split('.')[0] for n in sys.modules}} & set({JOB_ONLY!r})))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", f"parsing the workflow imports {out.stdout.strip()}"
