@@ -18,6 +18,7 @@ written row).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
@@ -107,27 +108,33 @@ def batch_digest(point_digests: list[tuple[str, str]], study: Study) -> str:
 
 @dataclass(frozen=True)
 class Recorded:
+    path: str
     digest: str
     bases: dict[str, dict[str, Any]]  # base overrides -> flattened config of the base
-    points: dict[str, str]  # point id -> its config digest
     code_digest: str | None  # of the code that computed it (the batch job's `code` param)
+
+    @functools.cached_property
+    def points(self) -> dict[str, str]:
+        """Point id -> its config digest: read from the table only when asked, for a batch that changed, since
+        every call compares every batch and reading the column is most of what that costs."""
+        import pyarrow.parquet as pq
+
+        try:
+            table = pq.read_table(self.path, columns=["point", "config_digest"]).to_pydict()
+            return dict(zip(table["point"], table["config_digest"], strict=True))
+        except (OSError, ValueError, KeyError):  # damaged since its footer was read: as if it had no points
+            return {}
 
 
 def read_recorded(path: str) -> Recorded | None:
-    """What a batch file says it was computed from; None if there is none or it cannot be read."""
+    """What a batch file says it was computed from (its footer); None if there is none or it cannot be read."""
     import pyarrow.parquet as pq
 
     if not os.path.isfile(path):
         return None
     try:
         meta = {k.decode(): v.decode() for k, v in (pq.read_schema(path).metadata or {}).items()}
-        table = pq.read_table(path, columns=["point", "config_digest"]).to_pydict()
-        return Recorded(
-            meta[META_DIGEST],
-            json.loads(meta[META_BASES]),
-            dict(zip(table["point"], table["config_digest"], strict=True)),
-            meta.get(META_CODE),
-        )
+        return Recorded(path, meta[META_DIGEST], json.loads(meta[META_BASES]), meta.get(META_CODE))
     except (OSError, ValueError, KeyError):  # damaged or from an older layout: it reruns, nothing to name
         return None
 

@@ -208,3 +208,36 @@ def test_the_study_rate_holds_when_one_batch_ends_and_the_next_has_done_no_point
     now[0] = 1011.0
     progress.Progress("grid", "b", 10, 20, ["a", "b"], every_s=5.0, results=str(tmp_path), clock=lambda: now[0])
     assert "study grid: 10/20 points, 1.00 points/s, ETA 10s" in caplog.text  # not 0 points/s, ETA ?
+
+
+def _batch_file(path, digest, points):
+    import json
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    table = pa.table({"point": [p for p, _ in points], "config_digest": [d for _, d in points]})
+    meta = {batches.META_DIGEST: digest, batches.META_BASES: json.dumps({}), batches.META_CODE: "code"}
+    pq.write_table(table.replace_schema_metadata({k.encode(): v.encode() for k, v in meta.items()}), str(path))
+
+
+def test_an_unchanged_batch_is_judged_from_its_footer_without_reading_its_points(tmp_path, monkeypatch):
+    import pyarrow.parquet as pq
+
+    s = study(2, batch_size=2)
+    groups = batches.group(s, 2)
+    ((bid, ids),) = groups.items()
+    _batch_file(tmp_path / "b.parquet", "d1", [(p, "c") for p in ids])
+    monkeypatch.setattr(pq, "read_table", lambda *a, **k: pytest.fail("read the points of an unchanged batch"))
+    recorded = {bid: batches.read_recorded(str(tmp_path / "b.parquet"))}
+    assert batches.changes(s, groups, {bid: "d1"}, {}, "code", recorded) is None
+
+
+def test_a_changed_batch_names_the_points_added_since_its_outputs(tmp_path):
+    s = study(2, batch_size=2)
+    groups = batches.group(s, 2)
+    ((bid, ids),) = groups.items()
+    _batch_file(tmp_path / "b.parquet", "d1", [(ids[0], "c")])
+    recorded = {bid: batches.read_recorded(str(tmp_path / "b.parquet"))}
+    line = batches.changes(s, groups, {bid: "d2"}, {}, "code", recorded)
+    assert line == "study grid: 1 of 1 batches rerun, changed since their outputs: 1 point(s) added, 0 dropped"
