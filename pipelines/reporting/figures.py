@@ -378,6 +378,25 @@ def grid_labels(df: pd.DataFrame, key: str) -> list[str]:
     return [texts[v] for v in values]
 
 
+def _grid_ticks(ax, values: list[float], labels: list[str]) -> None:
+    """A grid's values as x ticks at their places, the labels turned upright where two neighbours would overlap
+    (values spaced unevenly, as 0, 0.0025, 0.005, 0.01, 0.02): judged from the axes' nominal width and the
+    labels' lengths at the tick font's size, before any layout, so the same figure always decides the same."""
+    ax.set_xticks(values, labels)
+    span = values[-1] - values[0] if len(values) > 1 else 0.0
+    if span <= 0.0:
+        return
+    width_pt = ax.get_position().width * ax.figure.get_figwidth() * 72.0
+    size_pt = ax.xaxis.get_ticklabels()[0].get_fontsize()
+    char_pt = 0.62 * size_pt  # DejaVu Sans's mean digit advance is about 0.64 em; a gap of a few points kept
+    crowded = any(
+        (b - a) / span * width_pt < char_pt * (len(la) + len(lb)) / 2.0 + 3.0
+        for a, b, la, lb in zip(values, values[1:], labels, labels[1:], strict=False)
+    )
+    if crowded:
+        ax.tick_params(axis="x", labelrotation=90)
+
+
 def _axis_ticks(ax, which: str, values: list[Any]) -> None:
     """Every value of an axis as a tick at its index (heat maps, categorical axes)."""
     labels = [format_value(v.item() if hasattr(v, "item") else v) for v in values]
@@ -507,7 +526,7 @@ def draw_study_figure(
         if ticks is not None:
             _axis_ticks(ax, "x", ticks)
         elif mode in ("product", "zip") and len(set(xs)) <= 12:  # a grid's values; a sample's are not round
-            ax.set_xticks(sorted(set(xs)), grid_labels(df, layout.x))
+            _grid_ticks(ax, sorted(set(xs)), grid_labels(df, layout.x))
     _figure_legend(fig, used)
     fig.suptitle(title, fontsize=11)
     return fig

@@ -503,6 +503,29 @@ def test_a_grid_axis_of_few_values_gets_a_tick_per_value():
     assert [t.get_text() for t in panels(fig)[0].get_xticklabels()] == ["6.0", "7.5", "9.0"]
 
 
+def _tick_rotations(fig):
+    return {t.get_rotation() for t in panels(fig)[0].get_xticklabels()}
+
+
+def test_a_grid_axis_whose_neighbouring_labels_would_overlap_stands_its_labels_upright():
+    values = [0.0, 0.0025, 0.005, 0.01, 0.02]  # unevenly spaced: the first three labels would run together
+    columns = ["energy_kwh", "distance_km", "soc_final", "time_s"]  # four panels, three to a row, as the study's
+    df = pd.DataFrame(
+        {"battery.sensors.current_offset_c_rate": values, **{c: [0.1, 0.2, 0.3, 0.4, 0.5] for c in columns}}
+    )
+    fig = draw(df, ["battery.sensors.current_offset_c_rate"], columns)
+    assert _tick_rotations(fig) == {90.0}
+    assert [t.get_text() for t in panels(fig)[0].get_xticklabels()] == ["0.0", "0.0025", "0.005", "0.01", "0.02"]
+
+
+def test_a_grid_axis_whose_labels_fit_keeps_them_level():
+    columns = ["energy_kwh", "distance_km", "soc_final", "time_s"]
+    df = pd.DataFrame(
+        {"driveline.gear_ratio": [6.0, 7.0, 8.0, 9.0, 10.0], **{c: [0.1, 0.2, 0.3, 0.4, 0.5] for c in columns}}
+    )
+    assert _tick_rotations(draw(df, ["driveline.gear_ratio"], columns)) == {0.0}
+
+
 def test_a_grid_axis_is_labelled_as_its_study_file_writes_it_not_as_the_config_holds_it():
     from pipelines.reporting.figures import grid_labels
 
