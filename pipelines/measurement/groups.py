@@ -2,30 +2,33 @@
 
 Each group of the test's module is replayed alone (its cells in parallel, model/replay.py) under the
 measured current, from the SOC its rested voltage reads on the cell's OCV table (its initial SOC: not
-fitted, since an offset to it trades against the resistance), and two numbers per group are fitted to
-its measured voltage (scipy.optimize.least_squares on a 10 s grid): its cells' capacity and resistance
-(R0 and R1) as multiples of the fitted cell's. One slow discharge barely determines the resistance: left
-free, it trades against the module cells' OCV shape (which differs from the HPPC cell's) and comes out
-far below the HPPC's, which underpredicts the drop at a higher rate. So the fit holds it toward the
-HPPC's with a prior (resistance_prior_mv of the test's validation file): an extra residual, the log of
-the scale times that many mV, beside the voltage's rms. The whole module's cells' conductance to ambient
-is fitted to its temperature sensors. Written as conf/validation/groups/<name>.yaml, in the keys of
+fitted, since an offset to it trades against the resistance), and two numbers per group are fitted to its
+measured voltage (scipy.optimize.least_squares on a 10 s grid): its cells' capacity and resistance (R0 and
+R1) as multiples of the fitted cell's. One slow discharge barely determines the resistance: left free, it
+trades against the module cells' OCV shape (which differs from the HPPC cell's) and comes out far below the
+HPPC's, which underpredicts the drop at a higher rate. So the fit holds it toward the HPPC's with a prior
+(resistance_prior_mv of the test's validation file): an extra residual, the log of the scale times that many
+mV, beside the voltage's rms. With group_resistance: common the groups share one resistance scale, fitted to
+all their voltages at once with each group's capacity: per group, the Leaf modules' scales follow each
+group's starting SOC rather than the step at the discharge's onset, so what they fit there is the OCV shape
+over the group's SOC window, which does not carry to another rate. The whole module's cells' conductance to
+ambient is fitted to its temperature sensors. Written as conf/validation/groups/<name>.yaml, in the keys of
 battery.spread (group_capacity_scale, group_resistance_scale, group_soc_offset): the hierarchical pack's
 cell-to-cell spread from a fit, not from a seed. With them, the test's pack channel: the pack voltage it
-logs is the groups' sum less an offset and less R I through the string's interconnects
-(model/measured.py), fitted by linear least squares over the same test.
+logs is the groups' sum less an offset and less R I through the string's interconnects (model/measured.py),
+fitted by linear least squares over the same test.
 
-Each scale comes with a 95 % interval from the Jacobian of the fit (the residual's variance, the prior's
-row among them). The grid's residuals are not independent (the model's OCV shape against the cells'
-leaves a smooth error), so the intervals say how well the test pins each scale given its residual, not
-what another test would give.
+Each scale comes with a 95 % interval from the Jacobian of the fit (the residual's variance, the prior's row
+among them). The grid's residuals are not independent (the model's OCV shape against the cells' leaves a
+smooth error), so the intervals say how well the test pins each scale given its residual, not what another
+test would give.
 
 What one test cannot tell apart: a group's capacity and the module's state on that test's day (its cells
 older, or a rest too short for its voltage to read the SOC it holds). The Leaf modules' 0.3C test, three
 weeks after the others, needs capacities 1.9 % below what the 1C and 2C tests deliver. With
 capacity_reference: cell the groups' scales are divided by their mean, so the module holds the calibrated
-cell's capacity and the test gives only how its groups differ; the test's own level is recorded beside
-them (test_capacity_level). capacity_reference: test keeps the test's level.
+cell's capacity and the test gives only how its groups differ; the test's own level is recorded beside them
+(test_capacity_level). capacity_reference: test keeps the test's level.
 """
 
 from __future__ import annotations
@@ -66,36 +69,28 @@ def fit(v: validation.ValidationSettings, conf_dir: str) -> dict:
         cells_in_series=1,
         thermal=dataclasses.replace(b.thermal, initial_temperature_k=t_init, coolant_temperature_k=t_init),
     )
-    scales, resist, rms, capacity_ci, resistance_ci = [], [], [], [], []
     rested = [validation.soc_from_rest(b, x, t_init) for x in test.group_voltage_v[start]]
     offsets = [float(x - np.mean(rested)) for x in rested]  # each group's initial SOC: its rested voltage
+    residuals = []
     for g in range(test.group_voltage_v.shape[1]):
         measured = np.interp(grid, test.time_s[start : end + 1], test.group_voltage_v[start : end + 1, g])
-        soc0 = rested[g]
 
-        def residual(x, soc0=soc0, measured=measured):
+        def residual(capacity, resistance, soc0=rested[g], measured=measured):
             c = dataclasses.replace(
                 one,
                 soc_initial=soc0,
                 spread=dataclasses.replace(
-                    one.spread, group_capacity_scale=[x[0]], group_resistance_scale=[x[1]], group_soc_offset=[]
+                    one.spread,
+                    group_capacity_scale=[capacity],
+                    group_resistance_scale=[resistance],
+                    group_soc_offset=[],
                 ),
             )
             return replay.replay(c, grid, current).group_voltage_v[:, 0] - measured
 
-        def objective(x, residual=residual, n=grid.size):
-            # mean(r^2) + (prior log s)^2: the prior as one more residual among the grid's n
-            return np.append(residual(x), 1e-3 * v.resistance_prior_mv * math.sqrt(n) * math.log(x[1]))
-
-        r = least_squares(objective, [1.0, 1.0], bounds=([0.5, 0.5], [1.5, 1.5]), diff_step=1e-3)
-        if not r.success:
-            raise CalibrationError(f"{v.data.path}: group A{g + 1}: the fit did not converge ({r.message})")
-        scales.append(float(r.x[0]))
-        resist.append(float(r.x[1]))
-        rms.append(1e3 * math.sqrt(float(np.mean(r.fun[:-1] ** 2))))
-        ci = ci95(r, f"{v.data.path}: group A{g + 1}")
-        capacity_ci.append(float(ci[0]))
-        resistance_ci.append(float(ci[1]))
+        residuals.append(residual)
+    fit_scales = _fit_common if v.group_resistance == "common" else _fit_per_group
+    scales, resist, rms, capacity_ci, resistance_ci = fit_scales(residuals, v)
     level = float(np.mean(scales))
     if v.capacity_reference == "cell":
         scales = [x / level for x in scales]
@@ -146,8 +141,57 @@ def fit(v: validation.ValidationSettings, conf_dir: str) -> dict:
         "pack_series_resistance_ohm": float(r_series),
         "fitted_from": v.data.path,
         "resistance_prior_mv": v.resistance_prior_mv,
+        "group_resistance": v.group_resistance,
         "cell": v.cell,
     }
+
+
+def _prior(v: validation.ValidationSettings, n: int, resistance: float) -> float:
+    """The prior's residual beside n of the grid's: it adds (prior x log scale)^2 to their mean square."""
+    return 1e-3 * v.resistance_prior_mv * math.sqrt(n) * math.log(resistance)
+
+
+def _fit_per_group(residuals, v: validation.ValidationSettings):
+    """Each group's capacity and resistance scales, fitted to its voltage alone."""
+    scales, resist, rms, capacity_ci, resistance_ci = [], [], [], [], []
+    for g, residual in enumerate(residuals):
+
+        def objective(x, residual=residual):
+            e = residual(x[0], x[1])
+            return np.append(e, _prior(v, e.size, x[1]))
+
+        r = least_squares(objective, [1.0, 1.0], bounds=([0.5, 0.5], [1.5, 1.5]), diff_step=1e-3)
+        if not r.success:
+            raise CalibrationError(f"{v.data.path}: group A{g + 1}: the fit did not converge ({r.message})")
+        scales.append(float(r.x[0]))
+        resist.append(float(r.x[1]))
+        rms.append(1e3 * math.sqrt(float(np.mean(r.fun[:-1] ** 2))))
+        ci = ci95(r, f"{v.data.path}: group A{g + 1}")
+        capacity_ci.append(float(ci[0]))
+        resistance_ci.append(float(ci[1]))
+    return scales, resist, rms, capacity_ci, resistance_ci
+
+
+def _fit_common(residuals, v: validation.ValidationSettings):
+    """Each group's capacity scale and one resistance scale for every group, fitted to all their voltages at
+    once (the prior weighs the one scale against all the groups' residuals, as it weighs each group's own
+    against its residuals when per group)."""
+    k = len(residuals)
+
+    def each(x):
+        return [residual(x[g], x[k]) for g, residual in enumerate(residuals)]
+
+    def objective(x):
+        e = np.concatenate(each(x))
+        return np.append(e, _prior(v, e.size, x[k]))
+
+    r = least_squares(objective, [1.0] * (k + 1), bounds=([0.5] * (k + 1), [1.5] * (k + 1)), diff_step=1e-3)
+    if not r.success:
+        raise CalibrationError(f"{v.data.path}: the groups' common fit did not converge ({r.message})")
+    ci = ci95(r, f"{v.data.path}: the groups' common fit")
+    rms = [1e3 * math.sqrt(float(np.mean(e**2))) for e in each(r.x)]
+    resistance = float(r.x[k])
+    return [float(x) for x in r.x[:k]], [resistance] * k, rms, [float(x) for x in ci[:k]], [float(ci[k])] * k
 
 
 def ci95(r, what: str) -> np.ndarray:
@@ -171,13 +215,20 @@ def _reference_note(r: dict) -> str:
     return "the scales hold the test's own level, test_capacity_level (their mean)"
 
 
+def _resistance_note(r: dict) -> str:
+    if r["group_resistance"] == "common":
+        return "group_resistance: common, one for every group, fitted to all of them"
+    return "group_resistance: per_group, each fitted to its group's voltage"
+
+
 def groups_yaml(r: dict, validation_path: str) -> str:
     return f"""# GENERATED by the rule fit_groups from {validation_path} ({r["fitted_from"]}): do not edit, rerun
 #     snakemake --cores 1 conf/validation/groups/<name>.yaml
 # Each series group's cells against the fitted cell ({r["cell"]}), fitted to that test's group voltages
 # (pipelines/measurement/groups.py); residual per group, mV rms: {_list(r["residual_rms_mv"])}.
 # The resistance scales are held toward the HPPC cell's (1) by a prior of
-# {r["resistance_prior_mv"]:g} mV per unit log scale (resistance_prior_mv).
+# {r["resistance_prior_mv"]:g} mV per unit log scale (resistance_prior_mv);
+# {_resistance_note(r)}.
 # The keys of battery.spread: a pack takes them as its cell-to-cell spread by group. group_soc_offset:
 # each group's initial SOC (its rested voltage on the cell's OCV table) less their mean, in that test;
 # a validation reads each test's own from its rested voltages.

@@ -81,6 +81,13 @@ class ValidationSettings:
         ge=0,
         le=1,
     )
+    group_resistance: str = schema_field(
+        "per_group",
+        "what the group fit gives each group's resistance scale: per_group (its own, fitted to its voltage) or"
+        " common (one scale for the module's cells, fitted to every group at once: one slow test pins the level"
+        " of the long-time polarisation, not how the groups differ in it)",
+        choices=("per_group", "common"),
+    )
     capacity_reference: str = schema_field(
         "test",
         "the level of the group fit's capacity scales: test (the fitted test's own, so it delivers its charge)"

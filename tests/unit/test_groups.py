@@ -17,9 +17,10 @@ RESISTANCE = [1.2, 1.0, 0.9, 1.3, 1.0, 1.1]
 SOC = [0.90, 0.95, 0.95, 0.92, 0.95, 0.94]
 
 
-def _synthetic_test(tmp, noise_v: float = 0.0, seed: int = 0):
+def _synthetic_test(tmp, noise_v: float = 0.0, seed: int = 0, resistance=RESISTANCE):
     """A 6S2P module of the fitted cell with known groups, at 19.5 A for 4000 s after a rest, as a Bitrode file;
-    noise_v: the rms of white noise on each group's voltage under load (the rest, which sets the SOC, is clean)."""
+    noise_v: the rms of white noise on each group's voltage under load (the rest, which sets the SOC, is clean);
+    resistance: each group's resistance scale."""
     import dataclasses
 
     v = validation.load(os.path.join(CONF, "validation", "module_0_3c.yaml"))
@@ -28,7 +29,7 @@ def _synthetic_test(tmp, noise_v: float = 0.0, seed: int = 0):
         b,
         soc_initial=0.0,
         spread=dataclasses.replace(
-            b.spread, group_capacity_scale=CAPACITY, group_resistance_scale=RESISTANCE, group_soc_offset=SOC
+            b.spread, group_capacity_scale=CAPACITY, group_resistance_scale=resistance, group_soc_offset=SOC
         ),
         thermal=dataclasses.replace(b.thermal, initial_temperature_k=296.0, coolant_temperature_k=296.0),
     )
@@ -117,6 +118,45 @@ def test_a_capacity_reference_other_than_test_or_cell_is_refused_naming_the_key(
     path.write_text(good + "capacity_reference: day\n")
     with pytest.raises(ConfigError, match="capacity_reference"):
         validation.load(str(path))
+
+
+def test_a_group_resistance_other_than_per_group_or_common_is_refused_naming_the_key(synthetic, tmp_path):
+    from model.schema import ConfigError
+
+    path = tmp_path / "bad.yaml"
+    good = pathlib.Path(synthetic.data.path).with_name("synthetic.yaml").read_text()
+    path.write_text(good + "group_resistance: each\n")
+    with pytest.raises(ConfigError, match="group_resistance='each'.*per_group"):
+        validation.load(str(path))
+
+
+COMMON_RESISTANCE = 1.15
+
+
+@pytest.fixture(scope="module")
+def common_fit(tmp_path_factory):
+    """The common-resistance fit of a synthetic test whose groups share one resistance scale."""
+    import dataclasses
+
+    test = _synthetic_test(tmp_path_factory.mktemp("common"), resistance=[COMMON_RESISTANCE] * len(CAPACITY))
+    return groups.fit(dataclasses.replace(test, group_resistance="common"), CONF)
+
+
+def test_a_common_resistance_fit_gives_every_group_the_same_scale_and_recovers_it(common_fit):
+    assert common_fit["group_resistance_scale"] == pytest.approx([COMMON_RESISTANCE] * len(CAPACITY), rel=0.01)
+    assert len(set(common_fit["group_resistance_scale"])) == 1
+
+
+def test_a_common_resistance_fit_still_recovers_each_groups_capacity(common_fit):
+    assert common_fit["group_capacity_scale"] == pytest.approx(CAPACITY, rel=0.01)
+
+
+def test_a_common_resistance_fit_is_recorded_in_the_groups_file(common_fit):
+    import yaml
+
+    text = groups.groups_yaml(common_fit, "conf/validation/synthetic.yaml")
+    assert "group_resistance: common" in text
+    assert yaml.safe_load(text)["group_resistance_scale"] == pytest.approx(common_fit["group_resistance_scale"])
 
 
 @pytest.fixture(scope="module")
