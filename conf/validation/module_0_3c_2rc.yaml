@@ -13,7 +13,7 @@ fits_groups: true          # conf/validation/groups/module123_2rc.yaml is fitted
 # shape and comes out 0.52-0.70 of the HPPC's. A log-scale deviation of 1 costs as much as 20 mV rms.
 resistance_prior_mv: 20.0
 # One resistance scale for all six groups: per group, the fitted scales follow each group's starting
-# SOC (A1 and A4, which start 5-6 % lower, get the lowest), not its resistance (the step at the
+# SOC (A1 and A4, which start 4-6 % lower, get the lowest), not its resistance (the step at the
 # discharge's onset, dV/I at 1 s: A4 as A3, A1 the lowest), so they stand for the OCV shape of the
 # groups' SOC windows and do not carry to other rates (docs/calibration.md).
 group_resistance: common
