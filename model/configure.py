@@ -16,7 +16,7 @@ import math
 from collections.abc import Iterable
 from typing import Any
 
-from omegaconf import DictConfig, OmegaConf, open_dict
+from omegaconf import DictConfig, OmegaConf
 
 from . import driver, motor_map, sensors, vehicle
 from .config import (
@@ -31,7 +31,6 @@ from .config import (
     ScenarioConfig,
     TrackCycleConfig,
     VehicleConfig,
-    register,
 )
 from .schema import ConfigError, check_bounds, refuse_unknown_keys
 from .schema import check as _walk
@@ -579,21 +578,15 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
     """
     import os
 
-    from hydra import compose as hydra_compose
-    from hydra import initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
     from hydra.errors import ConfigCompositionException
 
+    from . import composition
     from .schema import check_encoding
 
     refuse_moved(overrides or ())
-    register()
     config_dir = config_dir or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
-    if GlobalHydra.instance().is_initialized():
-        GlobalHydra.instance().clear()
     try:
-        with initialize_config_dir(config_dir=config_dir, version_base=None):
-            cfg = hydra_compose(config_name="config", overrides=list(overrides or []), return_hydra_config=True)
+        cfg, choices = composition.compose(config_dir, list(overrides or []))
     except UnicodeDecodeError:
         check_encoding(config_dir)  # Hydra's error names no file: this names the first that is not UTF-8
         raise
@@ -602,8 +595,5 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
         if unknown is None:
             raise
         raise unknown from None
-    choices = dict(cfg.hydra.runtime.choices)
-    with open_dict(cfg):
-        del cfg["hydra"]
     _check_missing(cfg, choices)  # a line deleted from a group file: named here, not as a fallback
     return cfg

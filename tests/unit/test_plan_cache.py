@@ -189,7 +189,7 @@ def test_the_files_a_base_composes_include_every_file_hydra_reads(scenario):
     from hydra.core.global_hydra import GlobalHydra
     from hydra.types import RunMode
 
-    from model.configure import register
+    from model.config import register
 
     conf = os.path.join(ROOT, "conf")
     overrides = [f"scenario={scenario}", "motor=pmsm_8p4kw_losses"]

@@ -1,0 +1,132 @@
+"""Hydra's composition of a conf/ tree, each base once per process: the group files merged, then the values.
+
+Hydra reads, merges and type-checks every file of a config on each call (0.3 to 0.5 s of CPU), and a
+process that composes many configs (the planner's bases, the validations, the tests) asks for the same
+few bases again and again with other values on top. Hydra composes in two steps: the defaults list, the
+group options (``scenario=lap``, ``battery/cell=...``), whose files it loads and merges; then the
+overrides of values (``vehicle.mass_kg=285``), which it applies one by one to the merged config with
+``ConfigLoaderImpl._apply_overrides_to_config``. So the first step's result is kept here, keyed by the
+group overrides and the bytes of every YAML file and the name of every folder of the tree, and the
+second step is Hydra's own function on a deep copy of it: node for node the config of one Hydra call
+(tests/unit/test_composition.py compares them over every scenario, study base and override form).
+
+An override is a group's exactly as Hydra tells it (``group_exists`` of its own config repository, a
+value that is not a dict). Hydra composes the whole call itself, keeping nothing, for a sweep, an
+override of Hydra's own config, a tree with a symbolic link in it, or a search path with a plugin's
+source (what these read is not in the key). A compose that raises is never kept, so each call raises
+as Hydra does. What the ConfigStore holds is the schema of model/config.py (``register``), the same for
+the life of the process.
+"""
+
+from __future__ import annotations
+
+import collections
+import copy
+import hashlib
+import os
+from typing import Any
+
+from omegaconf import DictConfig, open_dict
+
+from .config import register
+
+SIZE = 32  # bases kept: a planner composes one per scenario and group choice, 10 to 30 for the paper
+_bases: collections.OrderedDict = collections.OrderedDict()
+_repositories: dict[str, Any] = {}
+
+
+def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str, Any]]:
+    """conf/config.yaml of `config_dir` composed with `overrides`, without Hydra's own node, and the group
+    choices that Hydra made (``hydra.runtime.choices``)."""
+    split = _split(config_dir, overrides)
+    if split is None:
+        return hydra_compose(config_dir, overrides)
+    groups, values = split
+    tree = tree_digest(config_dir)
+    if tree is None:
+        return hydra_compose(config_dir, overrides)
+    key = (tuple(groups), tree)
+    if key not in _bases:
+        _bases[key] = hydra_compose(config_dir, groups)
+        if len(_bases) > SIZE:
+            _bases.popitem(last=False)
+    _bases.move_to_end(key)
+    base, choices = _bases[key]
+    cfg = copy.deepcopy(base)
+    if values:
+        from hydra._internal.config_loader_impl import ConfigLoaderImpl
+
+        ConfigLoaderImpl._apply_overrides_to_config(values, cfg)
+    return cfg, dict(choices)
+
+
+def hydra_compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str, Any]]:
+    """One call of Hydra's compose, as ``python -m model`` composes: the config without Hydra's node, and
+    the group choices."""
+    from hydra import compose as _compose
+    from hydra import initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    register()
+    if GlobalHydra.instance().is_initialized():
+        GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=config_dir, version_base=None):
+        cfg = _compose(config_name="config", overrides=list(overrides), return_hydra_config=True)
+    choices = dict(cfg.hydra.runtime.choices)
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return cfg, choices
+
+
+def _split(config_dir: str, overrides: list[str]) -> tuple[list[str], list[Any]] | None:
+    """The group overrides (as written) and the parsed overrides of values, as Hydra sorts them (its
+    ``Overrides``: a group that exists and a value that is not a dict); None where Hydra must do it all."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    parsed = OverridesParser.create().parse_overrides(overrides=list(overrides))
+    repository = _repository(config_dir)
+    if repository is None:
+        return None
+    groups, values = [], []
+    for override in parsed:
+        if override.is_sweep_override() or override.is_hydra_override():
+            return None
+        if not isinstance(override.value(), dict) and repository.group_exists(override.key_or_group):
+            groups.append(override.input_line)
+        else:
+            values.append(override)
+    return groups, values
+
+
+def _repository(config_dir: str):
+    """Hydra's config repository for `config_dir`, as ``initialize_config_dir`` makes it; None if a plugin
+    adds a source to the search path."""
+    if config_dir not in _repositories:
+        from hydra._internal.config_repository import ConfigRepository
+        from hydra._internal.utils import create_config_search_path
+
+        register()
+        path = create_config_search_path(search_path_dir=config_dir)
+        sources = [(e.provider, e.path) for e in path.get_path()]
+        plain = sources == [("hydra", "pkg://hydra.conf"), ("main", config_dir), ("schema", "structured://")]
+        _repositories[config_dir] = ConfigRepository(config_search_path=path) if plain else None
+    return _repositories[config_dir]
+
+
+def tree_digest(config_dir: str) -> str | None:
+    """The sha256 of a conf/ tree as Hydra can read it: every folder's path and every YAML file's path and
+    bytes, relative to the tree (a copy of the tree has the same digest); None if a link is in the tree."""
+    digest = hashlib.sha256()
+    for folder, dirs, files in os.walk(config_dir):
+        dirs.sort()
+        relative = os.path.relpath(folder, config_dir)
+        digest.update(b"d\0" + relative.encode() + b"\0")
+        for name in sorted(files) + dirs:
+            path = os.path.join(folder, name)
+            if os.path.islink(path):
+                return None
+            if name.endswith(".yaml") and name in files:
+                with open(path, "rb") as fh:
+                    data = fh.read()
+                digest.update(b"f\0" + name.encode() + b"\0" + len(data).to_bytes(8, "little") + data)
+    return digest.hexdigest()

@@ -1,0 +1,171 @@
+"""A compose from a kept base (model/composition.py) is node for node the config of one whole Hydra call."""
+
+import os
+import shutil
+
+import pytest
+from hydra.errors import ConfigCompositionException, OverrideParseException
+from omegaconf import DictConfig, ListConfig, OmegaConf
+
+from model import composition
+from model.configure import compose
+from tests.helpers import ROOT
+
+CONF = os.path.join(ROOT, "conf")
+compose = getattr(compose, "uncached", compose)  # the product's compose, not the tests' memo of it
+
+
+def nodes(cfg, path="") -> list:
+    """Every node of a config, depth first in key order: its path, class, metadata, flags and raw value."""
+    meta = cfg._metadata
+    row = [
+        (
+            path,
+            type(cfg).__name__,
+            meta.object_type,
+            meta.ref_type,
+            meta.optional,
+            meta.key_type if isinstance(cfg, DictConfig) else None,
+            meta.element_type if isinstance(cfg, (DictConfig, ListConfig)) else None,
+            dict(meta.flags),
+            cfg._is_missing(),
+            cfg._is_interpolation(),
+            None if isinstance(cfg, (DictConfig, ListConfig)) else (type(cfg._value()), cfg._value()),
+        )
+    ]
+    if isinstance(cfg, DictConfig) and not cfg._is_none() and not cfg._is_missing() and not cfg._is_interpolation():
+        for key in cfg:
+            row += nodes(cfg._get_node(key), f"{path}.{key}")
+    if isinstance(cfg, ListConfig) and not cfg._is_none() and not cfg._is_missing() and not cfg._is_interpolation():
+        for i in range(len(cfg)):
+            row += nodes(cfg._get_node(i), f"{path}[{i}]")
+    return row
+
+
+def assert_as_hydra(overrides, config_dir=CONF):
+    composed = compose(overrides, config_dir)
+    hydra, _ = composition.hydra_compose(config_dir, overrides)
+    assert nodes(composed) == nodes(hydra), overrides
+    assert OmegaConf.to_yaml(composed) == OmegaConf.to_yaml(hydra)
+    return composed
+
+
+def study_bases() -> list[tuple[str, ...]]:
+    """The base of every point of every study of conf/, as the planner composes it (the Resolver's)."""
+    from pipelines.studies.reader import read_study
+    from pipelines.studies.study import Resolver, available
+
+    resolver, bases = Resolver(CONF), set()
+    for name in available(CONF, "study"):
+        study = read_study(os.path.join(CONF, "study", f"{name}.yaml"), CONF)
+        bases |= {resolver._split(study, point)[0] for point in study.points}
+    return sorted(bases)
+
+
+SCENARIOS = sorted(os.path.splitext(f)[0] for f in os.listdir(os.path.join(CONF, "scenario")))
+
+
+# one of each kind: the default cycle, a track, an estimator and a cut-off, a bisection over runs
+@pytest.mark.parametrize("scenario", ["reference", "lap", "soc_estimation_4h", "hill_climb"])
+def test_a_scenario_composes_as_hydra_does_with_values_on_top(scenario):
+    assert_as_hydra([f"scenario={scenario}", "vehicle.mass_kg=285", "sim.duration_s=20"])
+
+
+@pytest.mark.project  # every study of conf/ (about 70 s of CPU)
+def test_every_scenario_and_every_base_of_every_study_composes_as_hydra_does():
+    for scenario in SCENARIOS:
+        assert_as_hydra([f"scenario={scenario}", "vehicle.mass_kg=285"])
+    for overrides in study_bases():
+        assert_as_hydra(list(overrides))
+
+
+def test_values_of_every_kind_compose_as_hydra_does():
+    cfg = assert_as_hydra(
+        [
+            "vehicle.mass_kg=285",  # an int on a float key
+            "sim.duration_s=20.5",
+            "sim.record_cells=true",
+            "cycle.name='a b'",
+            "driver.kp_n_per_mps=${driver.ki_n_per_m}",  # an interpolation, kept as such
+            "battery/cell=nissan_leaf_2013",  # a nested group among the values
+            "motor=pmsm_8p4kw_losses",
+            "+vehicle.extra_key=1",  # added (the check of the keys refuses it later, not the compose)
+            "++sim.output_dt_s=0.5",
+        ]
+    )
+    assert cfg.vehicle.mass_kg == 285.0 and OmegaConf.is_interpolation(cfg.driver, "kp_n_per_mps")
+
+
+def test_a_dict_on_a_group_is_a_value_merged_as_hydra_merges_it():
+    cfg = assert_as_hydra(["vehicle={mass_kg: 300}", "driveline.gear_ratio=9"])
+    assert cfg.vehicle.mass_kg == 300.0
+
+
+@pytest.mark.parametrize(
+    "overrides, error",
+    [
+        (["vehicle.mas_kg=285"], ConfigCompositionException),  # no such key: Hydra suggests +key=value
+        (["vehicle.mass_kg=heavy"], ConfigCompositionException),  # not a float
+        (["+vehicle.mass_kg=285"], ConfigCompositionException),  # added where a key is
+        (["motor=no_such_motor"], ConfigCompositionException),
+        (["vehicle.mass_kg=[1,"], OverrideParseException),
+        (["~objective.direction"], ConfigCompositionException),  # a schema's key cannot be deleted
+        (["vehicle.mass_kg=1,2"], ConfigCompositionException),  # a sweep: Hydra alone refuses it
+    ],
+)
+def test_a_bad_override_raises_what_hydra_raises(overrides, error):
+    with pytest.raises(error) as ours:
+        compose(overrides)
+    with pytest.raises(error) as hydra:
+        composition.hydra_compose(CONF, overrides)
+    assert str(ours.value) == str(hydra.value)
+
+
+def test_a_changed_file_of_the_tree_is_composed_again(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(CONF, conf)
+    assert compose([], str(conf)).vehicle.mass_kg == compose([]).vehicle.mass_kg
+    vehicle = conf / "vehicle" / "ebaja_atv.yaml"
+    text = vehicle.read_text()
+    assert "mass_kg: 270.0" in text
+    vehicle.write_text(text.replace("mass_kg: 270.0", "mass_kg: 271.0"))
+    assert_as_hydra([], str(conf))
+    assert compose([], str(conf)).vehicle.mass_kg == 271.0
+
+
+def test_a_new_option_of_a_group_is_found_in_a_copy_of_the_tree(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(CONF, conf)
+    with pytest.raises(ConfigCompositionException):
+        compose(["motor=copied"], str(conf))
+    shutil.copy(conf / "motor" / "pmsm_8p4kw_losses.yaml", conf / "motor" / "copied.yaml")
+    assert_as_hydra(["motor=copied"], str(conf))
+
+
+def test_the_digest_follows_the_yaml_files_and_folders_of_the_tree(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(CONF, conf)
+    digest = composition.tree_digest(str(conf))
+    assert digest == composition.tree_digest(CONF)  # a copy elsewhere: the same tree
+    (conf / "cycle" / "data" / "notes.txt").write_text("not read by Hydra")
+    assert composition.tree_digest(str(conf)) == digest
+    (conf / "new_group").mkdir()
+    assert composition.tree_digest(str(conf)) != digest  # a folder is a group Hydra can find
+    (conf / "new_group").rmdir()
+    (conf / "sim" / "reference.yaml").write_text((conf / "sim" / "reference.yaml").read_text() + "\n")
+    assert composition.tree_digest(str(conf)) != digest
+
+
+def test_a_tree_with_a_link_is_composed_by_hydra_alone(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(CONF, conf)
+    (conf / "sim" / "linked.yaml").symlink_to(conf / "sim" / "reference.yaml")
+    assert composition.tree_digest(str(conf)) is None
+    assert_as_hydra(["sim=linked"], str(conf))
+
+
+def test_a_config_returned_is_the_callers_own():
+    first = compose(["vehicle.mass_kg=285"])
+    first.vehicle.mass_kg = 1.0
+    assert compose(["vehicle.mass_kg=285"]).vehicle.mass_kg == 285.0
+    assert compose([]).vehicle.mass_kg != 1.0
