@@ -5,6 +5,7 @@ import json
 import os
 import platform
 import re
+import shutil
 import subprocess
 import sys
 
@@ -14,17 +15,57 @@ import pyarrow.parquet as pq
 import pytest
 
 from model.io import read_metadata
+from model.schema import read_yaml
 from pipelines.core import provenance
 from pipelines.jobs import aggregate
 from pipelines.planning import plan
 from pipelines.planning.plan import PAPER_TABLES, SCOPE_FIGURES
-from tests.helpers import ROOT, batch_jobs, planned_jobs, snakemake
+from tests.helpers import CONFIGS, ROOT, batch_jobs, paper_subset, planned_jobs, published_studies, snakemake
+
+PROJECT = os.path.join(CONFIGS, "tiny_project")  # the built project's studies (README.md there)
+BUILT = [
+    *(f"results/{name}/summary.parquet" for name in ("tiny", "motors", "many", "sums", "series", "cells")),
+    "report/figures/study_tiny.png",
+    "report/tables/study_tiny.csv",
+]
 
 
 @pytest.fixture
 def conf(tiny_conf):
     """conf/ with only the studies a test writes (tests/conftest.py): the same rules over a small plan."""
     return tiny_conf
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """The tiny project (tests/configs/tiny_project/), built by one Snakemake call once per test process; a
+    function that puts it back as built (every file's bytes and modification time) and gives its work and
+    conf folders. Always at the same place: Snakemake records the conf/ files a job read by their paths."""
+    root = tmp_path_factory.mktemp("tiny_project")
+    place, pristine = root / "project", root / "pristine"
+    conf = paper_subset(place / "conf", published_studies())
+    scenario = conf / "scenario" / "reference.yaml"
+    duration = float(read_yaml(os.path.join(PROJECT, "project.yaml"))["duration_s"])
+    scenario.write_text(re.sub(r"duration_s: [0-9.]+", f"duration_s: {duration!r}", scenario.read_text()))
+    for study in os.listdir(os.path.join(PROJECT, "study")):
+        shutil.copy(os.path.join(PROJECT, "study", study), conf / "study" / study)
+    run = snakemake(place / "work", *BUILT, conf=conf)
+    assert run.returncode == 0, run.stderr
+    shutil.copytree(place, pristine, symlinks=True)  # copy2: the modification times too
+
+    def restore():
+        shutil.rmtree(place)
+        shutil.copytree(pristine, place, symlinks=True)
+        return place / "work", place / "conf"
+
+    return restore
+
+
+def edit(path, old, new):
+    """Replace `old` by `new` in a file, which must hold `old`."""
+    text = path.read_text()
+    assert old in text, (path, old)
+    path.write_text(text.replace(old, new))
 
 
 @pytest.mark.project  # the whole paper's DAG
@@ -62,22 +103,15 @@ def test_a_bad_study_file_stops_the_workflow_before_any_job(tmp_path, conf):
     assert not (tmp_path / "work" / "results").exists()
 
 
-def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, conf):
-    # batch_size 1: each point in its own batch (their hashes start 9 and 1; 295's with 7)
-    (conf / "study" / "tiny.yaml").write_text(
-        "description: Two masses\nscenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 290\n"
-    )
-    work = tmp_path / "work"
-    targets = ["results/tiny/summary.parquet", "report/figures/study_tiny.png", "report/tables/study_tiny.csv"]
-    run = snakemake(work, *targets, conf=conf)
-    assert run.returncode == 0, run.stderr
-
+def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(built):
+    work, conf = built()
     summary = pd.read_parquet(work / "results" / "tiny" / "summary.parquet")
     assert list(summary["vehicle.mass_kg"]) == [250, 290]
     assert summary["vehicle.mass_kg"].dtype.kind == "f"  # the config's float that ran, not the file's int
     assert list(summary["point"]) == ["vehicle.mass_kg=250", "vehicle.mass_kg=290"]
     assert summary["energy_kwh"].iloc[1] > summary["energy_kwh"].iloc[0]  # heavier costs more
     assert summary["grade_force_15deg_n"].iloc[1] > summary["grade_force_15deg_n"].iloc[0]
+    # batch_size 1: each point in its own batch (their hashes start 9 and 1; 295's with 7)
     batch = pd.read_parquet(work / "results" / "tiny" / "batches" / "1.parquet")
     assert list(batch["point"]) == ["vehicle.mass_kg=290"]
     bases = json.loads(read_metadata(str(work / "results" / "tiny" / "batches" / "1.parquet"))["sweep.bases"])
@@ -85,12 +119,11 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     assert not (work / "results" / "tiny" / "vehicle.mass_kg=290").exists()  # outputs: summary
     assert (work / "report" / "figures" / "study_tiny.png").stat().st_size > 10_000
 
+    targets = ["results/tiny/summary.parquet", "report/figures/study_tiny.png", "report/tables/study_tiny.csv"]
     again = snakemake(work, "-n", *targets, conf=conf)
     assert "Nothing to be done" in again.stdout, again.stdout
 
-    (conf / "study" / "tiny.yaml").write_text(
-        "description: Two masses\nscenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 295\n"
-    )
+    edit(conf / "study" / "tiny.yaml", "250, 290", "250, 295")
     dry = snakemake(work, "-n", *targets, conf=conf).stdout
     changed = planned_jobs(dry)
     assert batch_jobs(dry) == changed["simulate_batch"] == 1  # the new point's batch only; 250 kg is kept
@@ -98,13 +131,11 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     assert changed["aggregate_study"] == changed["study_report"] == 1
 
 
-def test_a_changed_list_of_points_reruns_its_aggregate_with_a_short_reason_line(tmp_path, conf):
+def test_a_changed_list_of_points_reruns_its_aggregate_with_a_short_reason_line(built):
     # 40 point ids as a param would make a reason line of 900 characters; they are handed over in a file
-    masses = ", ".join(str(m) for m in range(200, 280, 2))
-    (conf / "study" / "tiny.yaml").write_text(f"scenario: reference\naxes:\n  vehicle.mass_kg: {masses}\n")
-    work = tmp_path / "work"
-    target = "results/tiny/summary.parquet"
-    assert snakemake(work, target, conf=conf).returncode == 0
+    work, conf = built()
+    target = "results/many/summary.parquet"
+    assert len(pd.read_parquet(work / target)) == 40
     # A param changed since the summary was made, and nothing else: the record loses its longest param.
     metadata = work / ".snakemake" / "metadata"
     record = next(p for p in metadata.iterdir() if base64.b64decode(p.name).decode() == target)
@@ -118,30 +149,20 @@ def test_a_changed_list_of_points_reruns_its_aggregate_with_a_short_reason_line(
     assert "Params have changed" in reason and len(reason) < 500, reason
 
 
-def test_changing_a_config_value_reruns_exactly_the_points_that_use_it(tmp_path, conf):
-    (conf / "study" / "tiny.yaml").write_text(
-        "scenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 290\n"
-    )
-    work = tmp_path / "work"
+def test_changing_a_config_value_reruns_exactly_the_points_that_use_it(built):
+    work, conf = built()
     target = "results/tiny/summary.parquet"
-    assert snakemake(work, target, conf=conf).returncode == 0
     # endurance_4h is used by no point of this study: changing it reruns nothing here.
-    scenario = conf / "scenario" / "endurance_4h.yaml"
-    scenario.write_text(scenario.read_text().replace("duration_s: 14400.0", "duration_s: 7200.0"))
+    edit(conf / "scenario" / "endurance_4h.yaml", "duration_s: 14400.0", "duration_s: 7200.0")
     assert "Nothing to be done" in snakemake(work, "-n", target, conf=conf).stdout
     # the cell table is used by every point: both rerun.
-    cell = conf / "battery" / "cell" / "simscape_default.yaml"
-    cell.write_text(cell.read_text().replace("capacity_ah: 5.0", "capacity_ah: 5.5"))
+    edit(conf / "battery" / "cell" / "simscape_default.yaml", "capacity_ah: 5.0", "capacity_ah: 5.5")
     assert batch_jobs(snakemake(work, "-n", target, conf=conf).stdout) == 2
 
 
-def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
-    (conf / "study" / "motors.yaml").write_text(
-        "scenario: reference\nbatch_size: 1\naxes:\n  motor: pmsm_8p4kw, pmsm_8p4kw_losses\n"
-    )
-    work = tmp_path / "work"
+def test_a_changed_point_reruns_only_its_batch(built):
+    work, conf = built()
     target = "results/motors/summary.parquet"
-    assert snakemake(work, target, conf=conf).returncode == 0
     losses = conf / "motor" / "pmsm_8p4kw_losses.yaml"  # the second point's motor only
     losses.write_text(losses.read_text() + "rotor_inertia_kg_m2: 0.009\n")
     dry = snakemake(work, "-n", target, conf=conf).stdout
@@ -151,51 +172,44 @@ def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
     ]
 
 
-def test_a_dry_run_names_the_config_key_that_changed_since_the_outputs(tmp_path, conf):
-    (conf / "study" / "tiny.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250, 290\n")
-    work = tmp_path / "work"
+def test_a_dry_run_names_the_config_key_that_changed_since_the_outputs(built):
+    work, conf = built()
     target = "results/tiny/summary.parquet"
-    assert snakemake(work, target, conf=conf).returncode == 0
-    cell = conf / "battery" / "cell" / "simscape_default.yaml"
-    cell.write_text(cell.read_text().replace("capacity_ah: 5.0", "capacity_ah: 5.5"))
+    edit(conf / "battery" / "cell" / "simscape_default.yaml", "capacity_ah: 5.0", "capacity_ah: 5.5")
     vehicle = conf / "vehicle" / "ebaja_atv.yaml"  # the axis' own key: every point sets it, so no change
     vehicle.write_text(re.sub(r"mass_kg: [0-9.]+", "mass_kg: 271.0", vehicle.read_text()))
     dry = snakemake(work, "-n", target, conf=conf)
     assert (
-        "study tiny: 1 of 1 batches rerun, changed since their outputs: battery.cell.capacity_ah 5.0 -> 5.5"
+        "study tiny: 2 of 2 batches rerun, changed since their outputs: battery.cell.capacity_ah 5.0 -> 5.5"
         in dry.stderr
     ), dry.stderr
     assert "vehicle.mass_kg" not in dry.stderr
     assert len(dry.stdout) + len(dry.stderr) < 20_000  # no config dumps
 
 
-def test_a_target_of_one_study_does_not_compose_another(tmp_path, short_tiny):
+def test_a_target_of_one_study_does_not_compose_another(built):
+    work, conf = built()
     # Its study file reads well; only composing its points would find the bad value.
-    (short_tiny / "study" / "other.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: -5, 10\n")
-    work = tmp_path / "work"
-    assert snakemake(work, "-n", "results/tiny/summary.parquet", conf=short_tiny).returncode == 0
-    whole = snakemake(work, "-n", conf=short_tiny)
+    (conf / "study" / "other.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: -5, 10\n")
+    assert snakemake(work, "-n", "results/tiny/summary.parquet", conf=conf).returncode == 0
+    whole = snakemake(work, "-n", conf=conf)
     assert whole.returncode != 0
     assert "Study error: conf/study/other.yaml: point vehicle.mass_kg=-5" in whole.stdout + whole.stderr
 
 
-def test_every_parquet_output_carries_its_provenance(tmp_path, conf):
-    (conf / "study" / "tiny.yaml").write_text(
-        "scenario: reference\noutputs: timeseries\naxes:\n  vehicle.mass_kg: 250\n"
-    )
-    work = tmp_path / "work"
-    assert snakemake(work, "results/tiny/summary.parquet", conf=conf).returncode == 0
+def test_every_parquet_output_carries_its_provenance(built):
+    work, _ = built()
     for path in [
-        work / "results" / "tiny" / "vehicle.mass_kg=250" / "timeseries.parquet",
-        work / "results" / "tiny" / "batches" / "all.parquet",
-        work / "results" / "tiny" / "summary.parquet",
+        work / "results" / "series" / "vehicle.mass_kg=250" / "timeseries.parquet",
+        work / "results" / "series" / "batches" / "all.parquet",
+        work / "results" / "series" / "summary.parquet",
     ]:
         p = json.loads(read_metadata(str(path))["provenance"])
         assert re.fullmatch(r"[0-9a-f]{40}", p["code"]["git_commit"])
         assert isinstance(p["code"]["git_dirty"], bool)
         assert p["code"]["model_digest"] == provenance.model_digest()
         assert p["packages"]["numpy"] == np.__version__ and p["packages"]["python"] == platform.python_version()
-    log = work / "results" / "logs" / "simulate_batch" / "tiny" / "all.log"
+    log = work / "results" / "logs" / "simulate_batch" / "series" / "all.log"
     assert "1/1 points of batch all" in log.read_text()
 
 
@@ -217,18 +231,8 @@ def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_
 # what a study writes (outputs:)
 
 
-def test_each_outputs_choice_writes_what_it_says(tmp_path, conf):
-    scenario = conf / "scenario" / "reference.yaml"
-    scenario.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", scenario.read_text()))
-    for name, extra in [
-        ("sums", "outputs: summary"),
-        ("series", "outputs: timeseries\ntimeseries_dt_s: 1.0"),
-        ("cells", "outputs: cells"),
-    ]:
-        (conf / "study" / f"{name}.yaml").write_text(f"scenario: reference\n{extra}\naxes:\n  vehicle.mass_kg: 250\n")
-    work = tmp_path / "work"
-    run = snakemake(work, *(f"results/{n}/summary.parquet" for n in ("sums", "series", "cells")), conf=conf)
-    assert run.returncode == 0, run.stderr
+def test_each_outputs_choice_writes_what_it_says(built):
+    work, _ = built()
     files = {
         n: sorted(str(p.relative_to(work / "results" / n)) for p in (work / "results" / n).rglob("*") if p.is_file())
         for n in ("sums", "series", "cells")
@@ -261,30 +265,18 @@ def test_each_outputs_choice_writes_what_it_says(tmp_path, conf):
 # damaged outputs
 
 
-@pytest.fixture
-def short_tiny(conf):
-    """conf/ with a one-point study in a 60 s reference scenario."""
-    scenario = conf / "scenario" / "reference.yaml"
-    scenario.write_text(re.sub(r"duration_s: [0-9.]+", "duration_s: 60.0", scenario.read_text()))
-    (conf / "study" / "tiny.yaml").write_text(
-        "scenario: reference\noutputs: timeseries\naxes:\n  vehicle.mass_kg: 250\n"
-    )
-    return conf
-
-
-def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(tmp_path, short_tiny):
-    work = tmp_path / "work"
-    assert snakemake(work, "results/tiny/summary.parquet", conf=short_tiny).returncode == 0
-    point = work / "results" / "tiny" / "vehicle.mass_kg=250"
+def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(built):
+    work, conf = built()
+    point = work / "results" / "series" / "vehicle.mass_kg=250"
     damaged = [
         point / "timeseries.parquet",
-        work / "results" / "tiny" / "batches" / "all.parquet",
-        work / "results" / "tiny" / "summary.parquet",
+        work / "results" / "series" / "batches" / "all.parquet",
+        work / "results" / "series" / "summary.parquet",
     ]
     for path in damaged:
         path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])  # as a full disk or a cut copy leaves it
 
-    rerun = snakemake(work, "results/tiny/summary.parquet", conf=short_tiny)
+    rerun = snakemake(work, "results/series/summary.parquet", conf=conf)
     assert rerun.returncode == 0, rerun.stderr
     for path in damaged:
         assert f"removed a damaged output, this call rebuilds it: {path.relative_to(work)} (" in rerun.stderr, (
@@ -292,7 +284,7 @@ def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(tmp_path, short
         )
     pq.read_metadata(point / "timeseries.parquet")
     assert "mass_kg: 250.0" in (point / "config.yaml").read_text()
-    assert list(pd.read_parquet(work / "results" / "tiny" / "summary.parquet")["vehicle.mass_kg"]) == [250]
+    assert list(pd.read_parquet(work / "results" / "series" / "summary.parquet")["vehicle.mass_kg"]) == [250]
 
 
 def test_a_damaged_output_that_cannot_be_removed_stops_the_run_naming_it_and_the_fix(tmp_path, monkeypatch):

@@ -1,0 +1,4 @@
+scenario: reference
+outputs: cells
+axes:
+  vehicle.mass_kg: 250

@@ -1,0 +1,4 @@
+scenario: reference
+outputs: summary
+axes:
+  vehicle.mass_kg: 250
