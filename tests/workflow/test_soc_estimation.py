@@ -1,19 +1,16 @@
 """The SOC-estimation target (pipelines/rules/soc_estimation.smk): in the paper's rebuild, and built alone if named."""
 
-import os
-import shutil
-
 import pandas as pd
 import pytest
 
-from tests.helpers import ROOT, planned_jobs, snakemake
+from tests.helpers import planned_jobs, snakemake
 
 
 @pytest.fixture
-def conf(tmp_path):
-    target = tmp_path / "conf"
-    shutil.copytree(os.path.join(ROOT, "conf"), target)
-    return target
+def conf(tiny_conf):
+    """conf/ with the studies of the paper's comparison only (tests/conftest.py): the SOC studies are written
+    in, so that each call plans those and not the whole paper."""
+    return tiny_conf
 
 
 @pytest.mark.project  # the whole paper's DAG
