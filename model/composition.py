@@ -5,10 +5,16 @@ process that composes many configs (the planner's bases, the validations, the te
 few bases again and again with other values on top. Hydra composes in two steps: the defaults list, the
 group options (``scenario=lap``, ``battery/cell=...``), whose files it loads and merges; then the
 overrides of values (``vehicle.mass_kg=285``), which it applies one by one to the merged config with
-``ConfigLoaderImpl._apply_overrides_to_config``. So the first step's result is kept here, keyed by the
-group overrides and the bytes of every YAML file and the name of every folder of the tree, and the
+``ConfigLoaderImpl._apply_overrides_to_config``. So the first step's result is kept here, and the
 second step is Hydra's own function on a deep copy of it: node for node the config of one Hydra call
 (tests/unit/test_composition.py compares them over every scenario, study base and override form).
+
+A kept base is keyed by its group overrides and the bytes of every file its defaults list read (Hydra's
+own ``compute_defaults_list``, asked when the base is first composed; a config of Hydra's or of the
+ConfigStore, which a file of the tree would shadow, as a file that is not there). So a copy of conf/ with
+other studies, decisions or report settings (none of which a config reads) finds the bases of the first.
+A base whose files name an ``optional`` default, whose absence is not in that list, is keyed by every
+YAML file and folder of the tree instead.
 
 An override is a group's exactly as Hydra tells it (``group_exists`` of its own config repository, a
 value that is not a dict). Hydra composes the whole call itself, keeping nothing, for a sweep, an
@@ -39,19 +45,17 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
     """conf/config.yaml of `config_dir` composed with `overrides`, without Hydra's own node, and the group
     choices that Hydra made (``hydra.runtime.choices``)."""
     split = _split(config_dir, overrides)
-    if split is None:
+    if split is None or _has_link(config_dir):
         return hydra_compose(config_dir, overrides)
     groups, values = split
-    tree = tree_digest(config_dir)
-    if tree is None:
-        return hydra_compose(config_dir, overrides)
-    key = (tuple(groups), tree)
-    if key not in _bases:
-        _bases[key] = hydra_compose(config_dir, groups)
+    kept = _kept(config_dir, tuple(groups))
+    if kept is None:
+        cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
+        key = (tuple(groups), reads, _digest(config_dir, reads))
+        _bases[key] = kept = (cfg, choices)
         if len(_bases) > SIZE:
             _bases.popitem(last=False)
-    _bases.move_to_end(key)
-    base, choices = _bases[key]
+    base, choices = kept
     cfg = copy.deepcopy(base)
     if values:
         from hydra._internal.config_loader_impl import ConfigLoaderImpl
@@ -60,9 +64,51 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
     return cfg, dict(choices)
 
 
-def hydra_compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str, Any]]:
+def _kept(config_dir: str, groups: tuple[str, ...]):
+    """The kept base of these group overrides whose files have the bytes they had, or None."""
+    for key in reversed(_bases):
+        if key[0] == groups and key[2] == _digest(config_dir, key[1]):
+            _bases.move_to_end(key)
+            return _bases[key]
+    return None
+
+
+def _digest(config_dir: str, reads: tuple[str, ...] | None) -> str:
+    """The sha256 of the files a base read (None: of the whole tree), as they are now."""
+    if reads is None:
+        return tree_digest(config_dir)
+    digest = hashlib.sha256()
+    for path in reads:
+        try:
+            with open(os.path.join(config_dir, path + ".yaml"), "rb") as fh:
+                data = fh.read()
+        except FileNotFoundError:
+            data = None
+        size = b"absent" if data is None else len(data).to_bytes(8, "little") + data
+        digest.update(path.encode() + b"\0" + size)
+    return digest.hexdigest()
+
+
+def _hydra_compose_reading(config_dir: str, groups: list[str]):
+    """Hydra's compose of the group overrides, its choices and the configs its defaults list read (their
+    paths in the tree, without .yaml; None if one names an optional default)."""
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.types import RunMode
+
+    try:
+        cfg, choices = hydra_compose(config_dir, groups, keep=True)
+        found = GlobalHydra.instance().config_loader().compute_defaults_list("config", list(groups), RunMode.RUN)
+    finally:
+        GlobalHydra.instance().clear()
+    reads = tuple(sorted({"config", *(d.config_path for d in found.defaults if d.config_path)}))
+    if any(_names_an_optional(os.path.join(config_dir, path + ".yaml")) for path in reads):
+        return cfg, choices, None
+    return cfg, choices, reads
+
+
+def hydra_compose(config_dir: str, overrides: list[str], keep: bool = False) -> tuple[DictConfig, dict[str, Any]]:
     """One call of Hydra's compose, as ``python -m model`` composes: the config without Hydra's node, and
-    the group choices."""
+    the group choices. keep: leave Hydra initialized on `config_dir` (the caller clears it)."""
     from hydra import compose as _compose
     from hydra import initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
@@ -70,8 +116,12 @@ def hydra_compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, di
     register()
     if GlobalHydra.instance().is_initialized():
         GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=config_dir, version_base=None):
+    context = initialize_config_dir(config_dir=config_dir, version_base=None)
+    try:
         cfg = _compose(config_name="config", overrides=list(overrides), return_hydra_config=True)
+    finally:
+        if not keep:
+            context.__exit__(None, None, None)
     choices = dict(cfg.hydra.runtime.choices)
     with open_dict(cfg):
         del cfg["hydra"]
@@ -111,6 +161,30 @@ def _repository(config_dir: str):
         plain = sources == [("hydra", "pkg://hydra.conf"), ("main", config_dir), ("schema", "structured://")]
         _repositories[config_dir] = ConfigRepository(config_search_path=path) if plain else None
     return _repositories[config_dir]
+
+
+def _names_an_optional(path: str) -> bool:
+    """Whether a config file's defaults list has an ``optional`` entry (whose file may be absent)."""
+    import yaml
+
+    try:
+        with open(path, "rb") as fh:
+            doc = yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    except FileNotFoundError:
+        return False
+    defaults = doc.get("defaults") if isinstance(doc, dict) else None
+    entries = defaults if isinstance(defaults, list) else []
+    return any(
+        "optional" in str(key).split() for entry in entries if isinstance(entry, dict) for key in entry
+    ) or not isinstance(defaults, (list, type(None)))
+
+
+def _has_link(config_dir: str) -> bool:
+    return any(
+        os.path.islink(os.path.join(folder, name))
+        for folder, dirs, files in os.walk(config_dir)
+        for name in dirs + files
+    )
 
 
 def tree_digest(config_dir: str) -> str | None:

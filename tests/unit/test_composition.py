@@ -142,6 +142,29 @@ def test_a_new_option_of_a_group_is_found_in_a_copy_of_the_tree(tmp_path):
     assert_as_hydra(["motor=copied"], str(conf))
 
 
+def test_a_copy_of_the_tree_with_other_studies_and_report_settings_finds_the_kept_base(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(CONF, conf)
+    compose(["vehicle.mass_kg=285"])
+    kept = dict(composition._bases)
+    (conf / "study" / "gear_ratio.yaml").unlink()
+    (conf / "study" / "mine.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250\n")
+    (conf / "report.yaml").write_text((conf / "report.yaml").read_text() + "\n")
+    assert_as_hydra(["vehicle.mass_kg=290"], str(conf))
+    assert dict(composition._bases) == kept  # no file a config reads changed: the same base
+
+
+def test_a_base_whose_files_name_an_optional_default_follows_every_file_of_the_tree(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(CONF, conf)
+    primary = conf / "config.yaml"
+    primary.write_text(primary.read_text().replace("  - _self_\n", "  - optional extra: more\n  - _self_\n"))
+    (conf / "extra").mkdir()
+    assert "extra" not in compose([], str(conf))
+    (conf / "extra" / "more.yaml").write_text("# @package _global_\nvehicle:\n  mass_kg: 301.0\n")
+    assert assert_as_hydra([], str(conf)).vehicle.mass_kg == 301.0  # the optional file, there now, is read
+
+
 def test_the_digest_follows_the_yaml_files_and_folders_of_the_tree(tmp_path):
     conf = tmp_path / "conf"
     shutil.copytree(CONF, conf)
