@@ -9,12 +9,13 @@ overrides of values (``vehicle.mass_kg=285``), which it applies one by one to th
 second step is Hydra's own function on a deep copy of it: node for node the config of one Hydra call
 (tests/unit/test_composition.py compares them over every scenario, study base and override form).
 
-A kept base is keyed by its group overrides and the bytes of every file its defaults list read (Hydra's
-own ``compute_defaults_list``, asked when the base is first composed; a config of Hydra's or of the
-ConfigStore, which a file of the tree would shadow, as a file that is not there). So a copy of conf/ with
-other studies, decisions or report settings (none of which a config reads) finds the bases of the first.
-A base whose files name an ``optional`` default, whose absence is not in that list, is keyed by every
-YAML file and folder of the tree instead.
+A kept base is keyed by its group overrides and the bytes of every YAML file and the name of every folder
+of the tree. The second time a process composes a base, on a tree of other bytes (a copy of conf/ with
+other studies, decisions or report settings, none of which a config reads), it is keyed by the bytes of the
+files its defaults list read instead (Hydra's own ``compute_defaults_list``, asked then, once: a process
+that composes each base once pays nothing for it; a config of Hydra's or of the ConfigStore, which a file
+of the tree would shadow, counts as a file that is not there), and further copies find it. A base whose
+files name an ``optional`` default, whose absence is not in that list, keeps the whole tree's key.
 
 An override is a group's exactly as Hydra tells it (``group_exists`` of its own config repository, a
 value that is not a dict). Hydra composes the whole call itself, keeping nothing, for a sweep, an
@@ -48,10 +49,14 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
     if split is None or _has_link(config_dir):
         return hydra_compose(config_dir, overrides)
     groups, values = split
-    kept = _kept(config_dir, tuple(groups))
+    digests: dict = {}  # this call's digests of the tree and of read lists, each made once
+    kept = _kept(config_dir, tuple(groups), digests)
     if kept is None:
-        cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
-        key = (tuple(groups), reads, _digest(config_dir, reads))
+        if any(key[0] == tuple(groups) for key in _bases):  # composed before, on another tree: key it by its reads
+            cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
+        else:  # a process that composes a base once pays nothing for keeping it
+            (cfg, choices), reads = hydra_compose(config_dir, groups), None
+        key = (tuple(groups), reads, _digest(config_dir, reads, digests))
         _bases[key] = kept = (cfg, choices)
         if len(_bases) > SIZE:
             _bases.popitem(last=False)
@@ -64,19 +69,23 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
     return cfg, dict(choices)
 
 
-def _kept(config_dir: str, groups: tuple[str, ...]):
+def _kept(config_dir: str, groups: tuple[str, ...], digests: dict):
     """The kept base of these group overrides whose files have the bytes they had, or None."""
     for key in reversed(_bases):
-        if key[0] == groups and key[2] == _digest(config_dir, key[1]):
+        if key[0] == groups and key[2] == _digest(config_dir, key[1], digests):
             _bases.move_to_end(key)
             return _bases[key]
     return None
 
 
-def _digest(config_dir: str, reads: tuple[str, ...] | None) -> str:
+def _digest(config_dir: str, reads: tuple[str, ...] | None, digests: dict) -> str:
     """The sha256 of the files a base read (None: of the whole tree), as they are now."""
-    if reads is None:
-        return tree_digest(config_dir)
+    if reads not in digests:
+        digests[reads] = tree_digest(config_dir) if reads is None else _files_digest(config_dir, reads)
+    return digests[reads]
+
+
+def _files_digest(config_dir: str, reads: tuple[str, ...]) -> str:
     digest = hashlib.sha256()
     for path in reads:
         try:

@@ -142,15 +142,19 @@ def test_a_new_option_of_a_group_is_found_in_a_copy_of_the_tree(tmp_path):
     assert_as_hydra(["motor=copied"], str(conf))
 
 
-def test_a_copy_of_the_tree_with_other_studies_and_report_settings_finds_the_kept_base(tmp_path):
-    conf = tmp_path / "conf"
-    shutil.copytree(CONF, conf)
+def test_copies_of_the_tree_with_other_studies_and_report_settings_find_the_kept_base(tmp_path):
+    copies = []
+    for name, study in (("one", "gear_ratio"), ("two", "vehicle_mass")):
+        conf = tmp_path / name
+        shutil.copytree(CONF, conf)
+        (conf / "study" / f"{study}.yaml").unlink()
+        (conf / "study" / "mine.yaml").write_text(f"scenario: reference\naxes:\n  vehicle.mass_kg: 250\n# {name}\n")
+        (conf / "report.yaml").write_text((conf / "report.yaml").read_text() + f"# {name}\n")
+        copies.append(str(conf))
     compose(["vehicle.mass_kg=285"])
+    assert_as_hydra(["vehicle.mass_kg=290"], copies[0])  # the base again, on other bytes: kept by its reads
     kept = dict(composition._bases)
-    (conf / "study" / "gear_ratio.yaml").unlink()
-    (conf / "study" / "mine.yaml").write_text("scenario: reference\naxes:\n  vehicle.mass_kg: 250\n")
-    (conf / "report.yaml").write_text((conf / "report.yaml").read_text() + "\n")
-    assert_as_hydra(["vehicle.mass_kg=290"], str(conf))
+    assert_as_hydra(["vehicle.mass_kg=295"], copies[1])
     assert dict(composition._bases) == kept  # no file a config reads changed: the same base
 
 
