@@ -31,8 +31,10 @@ a value that a file of ``conf/`` also sets.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import difflib
+import functools
 import math
 import os
 import typing
@@ -424,7 +426,7 @@ def _locate(doc: Any, schema: type, prefix: str) -> tuple[str, str] | None:
         else:
             found = None
             try:
-                node = OmegaConf.structured(schema)
+                node = structured(schema)
                 node[f.name] = value
             except MissingMandatoryValue:
                 pass
@@ -433,6 +435,17 @@ def _locate(doc: Any, schema: type, prefix: str) -> tuple[str, str] | None:
         if found:
             return found
     return None
+
+
+@functools.cache
+def _template(schema: type) -> DictConfig:
+    return OmegaConf.structured(schema)
+
+
+def structured(schema: type) -> DictConfig:
+    """``OmegaConf.structured(schema)`` of a schema class: a deep copy of one made once per class (making it
+    from the dataclass is most of the time a file's check takes, and a class's fields do not change)."""
+    return copy.deepcopy(_template(schema))
 
 
 def typed(doc: Any, schema: type, shown: str) -> Any:
@@ -446,7 +459,7 @@ def typed(doc: Any, schema: type, shown: str) -> Any:
         )
     refuse_unknown_keys(doc, schema, f"{shown}: ")
     try:
-        obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(schema), doc))
+        obj = OmegaConf.to_object(OmegaConf.merge(structured(schema), doc))
     except MissingMandatoryValue as exc:
         doc_text = _doc_of(schema, exc.full_key)
         raise ConfigError(
@@ -469,7 +482,7 @@ def _structured(doc: dict, schema: type) -> Any:
     """`schema` as a structured config, each nested node of a schema with options typed by the option `doc` names,
     at any depth (``battery.estimator`` inside ``battery``)."""
     cls = option_schema(doc, schema)
-    node = OmegaConf.structured(cls)
+    node = structured(cls)
     hints = _field_types(cls)
     for name, value in doc.items():
         if name in hints and isinstance(value, dict):

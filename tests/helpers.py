@@ -197,3 +197,32 @@ def short_paper(target):
 
     spec = read_yaml(os.path.join(CONFIGS, "short_paper.yaml"))
     return paper_subset(target, spec["studies"], duration_s=float(spec["duration_s"]), measured=False)
+
+
+def nodes(cfg, path="") -> list:
+    """Every node of a config, depth first in key order: its path, class, metadata, flags and raw value."""
+    from omegaconf import DictConfig, ListConfig
+
+    meta = cfg._metadata
+    row = [
+        (
+            path,
+            type(cfg).__name__,
+            meta.object_type,
+            meta.ref_type,
+            meta.optional,
+            meta.key_type if isinstance(cfg, DictConfig) else None,
+            meta.element_type if isinstance(cfg, (DictConfig, ListConfig)) else None,
+            dict(meta.flags),
+            cfg._is_missing(),
+            cfg._is_interpolation(),
+            None if isinstance(cfg, (DictConfig, ListConfig)) else (type(cfg._value()), cfg._value()),
+        )
+    ]
+    if isinstance(cfg, DictConfig) and not cfg._is_none() and not cfg._is_missing() and not cfg._is_interpolation():
+        for key in cfg:
+            row += nodes(cfg._get_node(key), f"{path}.{key}")
+    if isinstance(cfg, ListConfig) and not cfg._is_none() and not cfg._is_missing() and not cfg._is_interpolation():
+        for i in range(len(cfg)):
+            row += nodes(cfg._get_node(i), f"{path}[{i}]")
+    return row

@@ -5,41 +5,14 @@ import shutil
 
 import pytest
 from hydra.errors import ConfigCompositionException, OverrideParseException
-from omegaconf import DictConfig, ListConfig, OmegaConf
+from omegaconf import OmegaConf
 
 from model import composition
 from model.configure import compose
-from tests.helpers import ROOT
+from tests.helpers import ROOT, nodes
 
 CONF = os.path.join(ROOT, "conf")
 compose = getattr(compose, "uncached", compose)  # the product's compose, not the tests' memo of it
-
-
-def nodes(cfg, path="") -> list:
-    """Every node of a config, depth first in key order: its path, class, metadata, flags and raw value."""
-    meta = cfg._metadata
-    row = [
-        (
-            path,
-            type(cfg).__name__,
-            meta.object_type,
-            meta.ref_type,
-            meta.optional,
-            meta.key_type if isinstance(cfg, DictConfig) else None,
-            meta.element_type if isinstance(cfg, (DictConfig, ListConfig)) else None,
-            dict(meta.flags),
-            cfg._is_missing(),
-            cfg._is_interpolation(),
-            None if isinstance(cfg, (DictConfig, ListConfig)) else (type(cfg._value()), cfg._value()),
-        )
-    ]
-    if isinstance(cfg, DictConfig) and not cfg._is_none() and not cfg._is_missing() and not cfg._is_interpolation():
-        for key in cfg:
-            row += nodes(cfg._get_node(key), f"{path}.{key}")
-    if isinstance(cfg, ListConfig) and not cfg._is_none() and not cfg._is_missing() and not cfg._is_interpolation():
-        for i in range(len(cfg)):
-            row += nodes(cfg._get_node(i), f"{path}[{i}]")
-    return row
 
 
 def assert_as_hydra(overrides, config_dir=CONF):
