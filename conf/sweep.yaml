@@ -4,14 +4,32 @@
 # A study bigger than this needs its own `max_points:` (a grid of a few axes is
 # easily 10^5 points: a typo should not plan a day of work).
 max_points: 2000
-# Points run in batches, one job each, sized to take about this long
-# (a job's start-up, ~2.5 s of imports and numba's cache, is paid once per batch).
+# Points run in batches, one job each, sized to take at most about this long
+# (a job's start-up, ~2.5 s of imports and numba's cache, is paid once per batch), ...
 target_job_s: 60
+# ... and at most the study's share of this many cores (its estimated cost / share_cores), so that a long
+# study runs on every core of the 2-core machine the paper is timed on instead of as one job while the other
+# idles; a study whose share would cost less than min_split_s is not split (another job's start-up would
+# cost more than it saves). Batching depends on this file, never on --cores: a call with other cores
+# reruns nothing.
+share_cores: 2
+min_split_s: 20
 # The estimated CPU time of a point: fixed + per simulated second (+ per written timeseries row).
 # Measured on the 2-core machine, one process, numba loaded (benchmarks/sweep_scale.py):
 point_fixed_s: 0.02              # validation, summary, design figures, the batch table's row
 cost_per_simulated_s: 6.0e-5     # the compiled loop and the analytics: ~0.06 s per 1000 s run
 timeseries_cost_per_row_s: 2.0e-6  # building and writing a timeseries row (outputs: timeseries)
+# ... except where a scenario's duration is only a cap (a run to cut-off, a lap) or its drive costs more per
+# second than the reference's (a track, the tyres' slip): its measured CPU time per point instead, the median of
+# its study's batch job in the paper's run from clean (benchmarks/paper_from_clean.py; load average 7 to 10,
+# where the reference's point measured 0.069 s):
+scenario_point_s:
+  endurance_lap_4h: 1.4       # gear_endurance: 1.36 s, gear_endurance_tc: 1.42 s (estimate from 4 h: 0.88 s)
+  endurance_track_4h: 1.8     # track_gear_endurance: 1.89 s, track_pace_endurance: 1.71 s
+  lap: 0.8                    # track_gear_lap: 0.80 s (estimate from its 3600 s cap: 0.24 s)
+  to_cutoff: 6.5              # battery_config: 6.47 s (estimate from its 48 h cap: 10.4 s)
+  balancing_rest: 2.2         # 2.19 s (estimate: 5.2 s)
+  balancing_to_cutoff: 2.4    # 2.43 s (estimate: 6.0 s)
 # What each job asks a cluster for (the rules' resources; profiles/slurm/, README "Run on a cluster"),
 # from jobs measured on this 2-core machine, loaded, by benchmarks/job_sizes.py on its single-node SLURM
 # (scripts/slurm_single_node.sh): a job's memory is its whole process tree, as a site's cgroup counts it:

@@ -80,11 +80,12 @@ if OUT:
             finally:
                 _state["points"].append(_clock() - t0)
 
-        def timed_run(*args, **kwargs):
+        def timed_run(conf_dir, study, batch, *args, **kwargs):
             _state["marks"]["run_start"] = _clock()
+            _state["batch"] = f"{study}/{batch}"
             model.simulate = timed_simulate
             try:
-                return run(*args, **kwargs)
+                return run(conf_dir, study, batch, *args, **kwargs)
             finally:
                 model.simulate = simulate
                 _state["marks"]["run_end"] = _clock()
@@ -103,6 +104,7 @@ if OUT:
             "import_s": _state["import_s"],
             "marks": _state["marks"],
             "points": _state["points"],
+            "batch": _state.get("batch"),
         }
         path = os.path.join(OUT, f"{os.getpid()}.json")
         with open(path + ".tmp", "w") as fh:

@@ -1,19 +1,25 @@
-"""Points into batches: many points per job, grouped so that a study can grow without reshuffling.
+"""Points into batches: many points per job, sized by their cost, grouped so that a study can grow without
+reshuffling.
 
 A job costs about 2.5 s before its first point (imports, numba's cache,
 composing), while a 1000 s reference point costs about 0.07 s, so a study
 runs its points in batches, one job each. A batch is every point whose id's
-sha256 starts with the same ``length`` hex digits (``all`` when length is 0).
-The length is the smallest with ``points / 16**length <= batch size``: it
-depends only on the study's size, and changes by 16x jumps, so adding points
-to a study leaves every existing point in its batch until the study grows
-past the next jump; only the batches that gained a point rerun. Batches then
-hold between 1/16 of the batch size and the whole of it.
+sha256 starts with the same ``bits`` bits (``all`` when bits is 0), named by
+the hex digits those bits start, the bits after them zero: with 1 bit the
+batches are ``0`` (hashes 0... to 7...) and ``8``; with 4, ``0`` to ``f``, one
+per first hex digit; with 5, ``00``, ``08``, ``10``, ... The number of bits is
+the smallest with points / 2**bits <= batch size: it depends only on the
+study's size, and changes by 2x jumps, so adding points to a study leaves
+every existing point in its batch until the study doubles past the next jump;
+only the batches that gained a point rerun.
 
-The batch size is the study's own ``batch_size:``, or the points that fit in
-``target_job_s`` at the cost estimated for its scenario (conf/sweep.yaml: a
-fixed cost per point plus a measured cost per simulated second and per
-written row).
+The batch size is the study's own ``batch_size:``, or what the points' estimated
+cost allows (conf/sweep.yaml: a fixed cost per point plus a measured cost per
+simulated second and per written row, or the scenario's measured cost per point):
+at most ``target_job_s`` of work, and at most the study's share of the cores, its
+cost over ``share_cores``, so that a long study runs on every core instead of
+as one job while the others idle; a study too cheap to pay for another job's
+start-up (``min_split_s``) stays whole.
 """
 
 from __future__ import annotations
@@ -37,30 +43,51 @@ META_CODE = "sweep.code_digest"  # the batch job's code digest (pipelines/proven
 META_BASES = "sweep.bases"
 
 
-def prefix_length(n_points: int, batch_size: int) -> int:
-    """Hex digits of the point hash that name a batch: the smallest with points / 16**length <= batch_size."""
-    length = 0
-    while n_points > batch_size * 16**length:
-        length += 1
-    return length
+def prefix_bits(n_points: int, batch_size: int) -> int:
+    """Bits of the point hash that name a batch: the smallest with points / 2**bits <= batch_size."""
+    bits = 0
+    while n_points > batch_size * 2**bits:
+        bits += 1
+    return bits
 
 
-def batch_of(point_id: str, length: int) -> str:
-    return hashlib.sha256(point_id.encode()).hexdigest()[:length] if length else ALL
+def batch_of(point_id: str, bits: int) -> str:
+    """The batch of a point: its hash's first ``bits`` bits, as the hex digits they start (the rest zero)."""
+    if not bits:
+        return ALL
+    digits = -(-bits // 4)
+    drop = 4 * digits - bits
+    value = int(hashlib.sha256(point_id.encode()).hexdigest()[:digits], 16) >> drop << drop
+    return f"{value:0{digits}x}"
 
 
-def point_cost_s(duration_s: float, output_dt_s: float, outputs: str, settings: dict[str, Any]) -> float:
-    """The estimated CPU time of one point (conf/sweep.yaml), outside a job's start-up."""
-    cost = settings["point_fixed_s"] + duration_s * settings["cost_per_simulated_s"]
+def point_cost_s(
+    duration_s: float, output_dt_s: float, outputs: str, settings: dict[str, Any], scenario: str | None = None
+) -> float:
+    """The estimated CPU time of one point (conf/sweep.yaml), outside a job's start-up: the scenario's measured
+    cost where conf/sweep.yaml states one (a run whose duration is a cap: to cut-off, a lap), else a fixed cost
+    and a cost per simulated second."""
+    measured = settings.get("scenario_point_s", {}).get(scenario)
+    if measured is None:
+        measured = settings["point_fixed_s"] + duration_s * settings["cost_per_simulated_s"]
+    cost = measured
     if outputs != "summary":
         cost += duration_s / output_dt_s * settings["timeseries_cost_per_row_s"]
     return cost
 
 
 def batch_size(study: Study, duration_s: float, output_dt_s: float, settings: dict[str, Any]) -> int:
+    """Points per batch: the study's ``batch_size:``, else at most ``target_job_s`` of estimated work and, where
+    each share would cost at least ``min_split_s`` (below it another job's start-up costs more than it saves),
+    at most the study's share of the cores: its points over ``share_cores``, rounded up."""
     if study.batch_size is not None:
         return study.batch_size
-    return max(1, int(settings["target_job_s"] / point_cost_s(duration_s, output_dt_s, study.outputs, settings)))
+    cost = point_cost_s(duration_s, output_dt_s, study.outputs, settings, study.scenario)
+    size = max(1, int(settings["target_job_s"] / cost))
+    share = math.ceil(len(study.points) / settings["share_cores"])
+    if share * cost >= settings["min_split_s"]:
+        size = min(size, share)
+    return size
 
 
 def job_resources(study: Study, n_points: int, duration_s: float, output_dt_s: float, settings: dict[str, Any]) -> dict:
@@ -73,7 +100,8 @@ def job_resources(study: Study, n_points: int, duration_s: float, output_dt_s: f
     the batch's size does not add to it. The study's ``resources:`` replace either figure.
     """
     jobs = settings["jobs"]
-    cpu_s = jobs["startup_s"] + n_points * point_cost_s(duration_s, output_dt_s, study.outputs, settings)
+    per_point = point_cost_s(duration_s, output_dt_s, study.outputs, settings, study.scenario)
+    cpu_s = jobs["startup_s"] + n_points * per_point
     runtime = max(jobs["min_runtime_min"], math.ceil(jobs["runtime_factor"] * cpu_s / 60))
     krows = (duration_s / output_dt_s + 1) / 1000
     per_krow = jobs["mem_mb_per_krow"] + (jobs["cells_mb_per_krow"] if study.outputs == "cells" else 0.0)
@@ -84,10 +112,10 @@ def job_resources(study: Study, n_points: int, duration_s: float, output_dt_s: f
 
 def group(study: Study, size: int) -> dict[str, tuple[str, ...]]:
     """batch id -> its point ids in study order; batch ids sorted."""
-    length = prefix_length(len(study.points), size)
+    bits = prefix_bits(len(study.points), size)
     out: dict[str, list[str]] = {}
     for p in study.points:
-        out.setdefault(batch_of(p.id, length), []).append(p.id)
+        out.setdefault(batch_of(p.id, bits), []).append(p.id)
     return {b: tuple(out[b]) for b in sorted(out)}
 
 

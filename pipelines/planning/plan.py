@@ -515,7 +515,7 @@ class Plan:
             duration, every = float(base.sim.duration_s), float(base.sim.output_dt_s)
             size = batches.batch_size(s, duration, every, self.settings)
             self._batches[study] = batches.group(s, size)
-            self._point_cost_s[study] = batches.point_cost_s(duration, every, s.outputs, self.settings)
+            self._point_cost_s[study] = batches.point_cost_s(duration, every, s.outputs, self.settings, s.scenario)
             self._resources[study] = {
                 b: batches.job_resources(s, len(ids), duration, every, self.settings)
                 for b, ids in self._batches[study].items()

@@ -216,9 +216,14 @@ class JobSettings:
 class SweepSettings:
     max_points: int = required("the largest study that runs without its own max_points", gt=0)
     target_job_s: float = required("a batch job's intended run time (s)", gt=0)
+    share_cores: int = required("the cores a study's batches share: none costs more than the study / share_cores", ge=1)
+    min_split_s: float = required("a study's cost below which it is not split for the cores (s)", ge=0)
     point_fixed_s: float = required("a point's fixed CPU time (s)", gt=0)
     cost_per_simulated_s: float = required("a point's CPU time per simulated second", gt=0)
     timeseries_cost_per_row_s: float = required("CPU time per written timeseries row (s)", gt=0)
+    scenario_point_s: dict[str, float] = schema_field(
+        {}, "a scenario's measured CPU time per point (s), replacing the estimate from its duration"
+    )
     jobs: JobSettings = required("what each job asks a cluster for (profiles/slurm/)")
 
 

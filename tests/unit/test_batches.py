@@ -1,5 +1,6 @@
 """Points into batches: stable groups as a study grows, sizes from the scenario's cost, the study's override."""
 
+import hashlib
 import os
 import shutil
 
@@ -26,8 +27,26 @@ def study(n, batch_size=None, outputs="summary"):
     )
 
 
-def test_the_prefix_length_changes_only_by_16x_jumps_of_the_study():
-    assert [batches.prefix_length(n, 100) for n in (1, 100, 101, 1600, 1601, 25600, 25601)] == [0, 0, 1, 1, 2, 2, 3]
+def test_the_prefix_bits_change_only_by_2x_jumps_of_the_study():
+    assert [batches.prefix_bits(n, 100) for n in (1, 100, 101, 200, 201, 1600, 1601)] == [0, 0, 1, 1, 2, 4, 5]
+
+
+def test_a_batch_is_named_by_the_hex_digits_its_hash_bits_start():
+    ids = [f"vehicle.mass_kg={m}" for m in range(200, 300)]
+    digests = {p: hashlib.sha256(p.encode()).hexdigest() for p in ids}
+    assert {batches.batch_of(p, 0) for p in ids} == {"all"}
+    assert all(batches.batch_of(p, 1) == ("8" if int(digests[p][0], 16) >= 8 else "0") for p in ids)
+    assert all(batches.batch_of(p, 4) == digests[p][0] for p in ids)  # whole hex digits: the digits themselves
+    assert all(batches.batch_of(p, 8) == digests[p][:2] for p in ids)
+    assert {batches.batch_of(p, 5) for p in ids} <= {f"{d:x}{e}" for d in range(16) for e in "08"}
+
+
+def test_each_batch_of_the_next_jump_holds_points_of_one_batch_of_the_last():
+    s = study(300)
+    coarse, fine = batches.group(s, 100), batches.group(s, 50)
+    where = {p: b for b, ids in coarse.items() for p in ids}
+    assert len(fine) == 2 * len(coarse)
+    assert all(len({where[p] for p in ids}) == 1 for ids in fine.values())
 
 
 def test_batch_grouping_is_stable_when_points_are_added():
@@ -48,19 +67,41 @@ def test_every_point_is_in_exactly_one_batch_and_batches_keep_study_order():
     assert all([order[p] for p in ids] == sorted(order[p] for p in ids) for ids in groups.values())
 
 
+SETTINGS = {
+    "target_job_s": 60.0,
+    "share_cores": 2,
+    "min_split_s": 20.0,
+    "point_fixed_s": 0.02,
+    "cost_per_simulated_s": 6e-5,
+    "timeseries_cost_per_row_s": 2e-6,
+}
+
+
 def test_the_batch_size_comes_from_the_target_job_time_unless_the_study_sets_it():
-    settings = {
-        "target_job_s": 60.0,
-        "point_fixed_s": 0.02,
-        "cost_per_simulated_s": 6e-5,
-        "timeseries_cost_per_row_s": 2e-6,
-    }
-    assert batches.batch_size(study(10), 1000.0, 0.1, settings) == int(60 / (0.02 + 0.06))
+    settings = SETTINGS
+    assert batches.batch_size(study(2000), 1000.0, 0.1, settings) == int(60 / (0.02 + 0.06))
     assert batches.batch_size(study(10), 14400.0, 1.0, settings) < batches.batch_size(study(10), 1000.0, 0.1, settings)
     assert batches.batch_size(study(10, outputs="timeseries"), 1000.0, 0.1, settings) < batches.batch_size(
         study(10), 1000.0, 0.1, settings
     )
     assert batches.batch_size(study(10, batch_size=7), 1000.0, 0.1, settings) == 7
+
+
+def test_a_long_study_is_split_over_the_share_cores():
+    # 57 points of 4 h at about 0.9 s each: 50 s of work, two batches of at most 29 points, not one
+    assert batches.batch_size(study(57), 14400.0, 1.0, SETTINGS) == 29
+    assert len(batches.group(study(57), 29)) == 2
+
+
+def test_a_study_cheaper_than_min_split_s_stays_one_batch():
+    # 5 points of 0.08 s: a second job's start-up would cost more than the 0.2 s it takes off the first
+    assert len(batches.group(study(5), batches.batch_size(study(5), 1000.0, 0.1, SETTINGS))) == 1
+
+
+def test_a_scenarios_measured_point_cost_replaces_the_estimate_from_its_duration():
+    measured = {**SETTINGS, "scenario_point_s": {"reference": 5.0}}
+    assert batches.point_cost_s(1000.0, 0.1, "summary", measured, "reference") == 5.0
+    assert batches.point_cost_s(1000.0, 0.1, "summary", measured, "to_cutoff") == 0.02 + 0.06
 
 
 @pytest.mark.project  # plans every study of the paper
@@ -73,7 +114,7 @@ def test_the_projects_studies_plan_without_composing_a_point(monkeypatch):
         "gear_ratio": 1,
         "reference": 1,
         "vehicle_mass": 1,
-        "sensitivity_vehicle": 16,
+        "sensitivity_vehicle": 2,
         "soc_estimation": 1,
         "soc_estimation_trace": 1,
         "balancing_rest": 1,
@@ -81,15 +122,15 @@ def test_the_projects_studies_plan_without_composing_a_point(monkeypatch):
         "thermal_pack_size": 1,
         "acceleration_surfaces": 1,
         "gear_acceleration": 1,
-        "gear_endurance": 1,
+        "gear_endurance": 2,
         "gear_hill_climb": 1,
         "gear_operating_points": 1,
         "gear_acceleration_tc": 1,
-        "gear_endurance_tc": 1,
+        "gear_endurance_tc": 2,
         "gear_hill_climb_tc": 1,
         "track_lap": 1,
-        "track_gear_endurance": 1,
-        "track_gear_lap": 1,
+        "track_gear_endurance": 2,
+        "track_gear_lap": 2,
         "track_mass_endurance": 1,
         "track_modules_endurance": 1,
         "track_pace_endurance": 1,

@@ -63,7 +63,8 @@ def test_a_bad_study_file_stops_the_workflow_before_any_job(tmp_path, conf):
 
 
 def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, conf):
-    # batch_size 1: each point in its own batch (their hashes start 9 and 1; 295's with 7)
+    # batch_size 1: each point in its own batch, by its hash's first bit (250's starts 9, batch 8; 290's 1, batch 0;
+    # 295's 7, batch 0)
     (conf / "study" / "tiny.yaml").write_text(
         "description: Two masses\nscenario: reference\nbatch_size: 1\naxes:\n  vehicle.mass_kg: 250, 290\n"
     )
@@ -78,9 +79,9 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     assert list(summary["point"]) == ["vehicle.mass_kg=250", "vehicle.mass_kg=290"]
     assert summary["energy_kwh"].iloc[1] > summary["energy_kwh"].iloc[0]  # heavier costs more
     assert summary["grade_force_15deg_n"].iloc[1] > summary["grade_force_15deg_n"].iloc[0]
-    batch = pd.read_parquet(work / "results" / "tiny" / "batches" / "1.parquet")
+    batch = pd.read_parquet(work / "results" / "tiny" / "batches" / "0.parquet")
     assert list(batch["point"]) == ["vehicle.mass_kg=290"]
-    bases = json.loads(read_metadata(str(work / "results" / "tiny" / "batches" / "1.parquet"))["sweep.bases"])
+    bases = json.loads(read_metadata(str(work / "results" / "tiny" / "batches" / "0.parquet"))["sweep.bases"])
     assert bases["scenario=reference"]["vehicle.mass_kg"] == 270.0  # the base; the point sets 290
     assert not (work / "results" / "tiny" / "vehicle.mass_kg=290").exists()  # outputs: summary
     assert (work / "report" / "figures" / "study_tiny.png").stat().st_size > 10_000
@@ -94,7 +95,7 @@ def test_a_tiny_study_runs_end_to_end_and_reruns_only_what_changed(tmp_path, con
     dry = snakemake(work, "-n", *targets, conf=conf).stdout
     changed = planned_jobs(dry)
     assert batch_jobs(dry) == changed["simulate_batch"] == 1  # the new point's batch only; 250 kg is kept
-    assert re.findall(r"output: (results/tiny/batches/\w+\.parquet)$", dry, re.M) == ["results/tiny/batches/7.parquet"]
+    assert re.findall(r"output: (results/tiny/batches/\w+\.parquet)$", dry, re.M) == ["results/tiny/batches/0.parquet"]
     assert changed["aggregate_study"] == changed["study_report"] == 1
 
 
@@ -147,7 +148,7 @@ def test_a_changed_point_reruns_only_its_batch(tmp_path, conf):
     dry = snakemake(work, "-n", target, conf=conf).stdout
     assert batch_jobs(dry) == 1, dry
     assert re.findall(r"output: (results/motors/batches/\w+\.parquet)$", dry, re.M) == [
-        "results/motors/batches/b.parquet"
+        "results/motors/batches/8.parquet"  # the hash of motor=pmsm_8p4kw_losses starts b: its first bit is 1
     ]
 
 
