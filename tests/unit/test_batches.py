@@ -179,8 +179,10 @@ def test_the_study_rate_counts_a_batch_at_its_last_point(tmp_path, caplog):
 @pytest.mark.project  # plans every study of the paper
 def test_a_batchs_priority_is_its_estimated_cpu_time_so_the_longest_start_first():
     the_plan = plan.Plan.load(os.path.join(ROOT, "conf"))
-    endurance = the_plan.batch_priority("gear_endurance", "all")  # 57 points of 4 h
-    assert endurance == round(57 * (0.02 + 14400 * 6.0e-5))  # conf/sweep.yaml's cost of a point
+    groups = the_plan.batches("gear_endurance")  # 57 points of 4 h on the hilly lap, in two batches
+    endurance = the_plan.batch_priority("gear_endurance", max(groups, key=lambda b: len(groups[b])))
+    cost = the_plan.settings["scenario_point_s"]["endurance_lap_4h"]  # conf/sweep.yaml's measured cost of a point
+    assert endurance == round(max(len(ids) for ids in groups.values()) * cost)
     assert all(
         endurance > the_plan.batch_priority("sensitivity_vehicle", b) for b in the_plan.batches("sensitivity_vehicle")
     )
