@@ -76,7 +76,7 @@ def run(checkout: str, cores: int, logdir: str) -> tuple[float, float]:
 
 def read(logdir: str) -> list[dict]:
     procs = []
-    for path in glob.glob(os.path.join(logdir, "*.json")):
+    for path in glob.glob(os.path.join(logdir, "[0-9]*.json")):  # one per process, named by its pid
         with open(path) as fh:
             procs.append(json.load(fh))
     return procs
@@ -158,6 +158,20 @@ def report(procs: list[dict], wall: float, cpu: float, cores: int, t0: float) ->
         + sum(p["points"][0] for p in batches if len(p["points"]) == 1 and p["points"][0] < 5.0)
     )
     print(f"  the simulations themselves (points' CPU, the first point counted at its job's median): {floor_cpu:.1f} s")
+    print(f"  so numba's compile and cache loads, the first points' excess: {first + rest - floor_cpu:.1f} s")
+    studies = collections.defaultdict(list)
+    for p in batches:
+        studies[(p.get("batch") or "?/?").split("/")[0]].append(p)
+    print()
+    rows = []
+    for name, jobs in studies.items():
+        pts = [t for p in jobs for t in p["points"][1:]] or [t for p in jobs for t in p["points"]]
+        median = sorted(pts)[len(pts) // 2] if pts else 0.0
+        longest = max(p["cpu_s"] for p in jobs)
+        n = sum(len(p["points"]) for p in jobs)
+        rows.append([name, len(jobs), n, sum(p["cpu_s"] for p in jobs), longest, median])
+    rows.sort(key=lambda r: -r[3])
+    print(table(rows, ["study", "batch jobs", "points", "CPU s", "longest job CPU s", "median point CPU s"]))
     floor = floor_cpu / cores
     print()
     print(f"whole paper from clean: {wall:.1f} s wall, {cpu:.1f} s CPU of all ({len(procs)} Python processes)")
