@@ -206,9 +206,15 @@ def main() -> None:
     ap.add_argument("--logs", help="report on the process logs of an earlier run (its folder) instead of running")
     args = ap.parse_args()
     if args.logs:
-        with open(os.path.join(args.logs, "run.json")) as fh:
-            meta = json.load(fh)
-        report(read(args.logs), meta["wall"], meta["cpu"], meta["cores"], meta["t0"])
+        procs = read(args.logs)
+        try:
+            with open(os.path.join(args.logs, "run.json")) as fh:
+                meta = json.load(fh)
+        except FileNotFoundError:  # a run stopped before its end: its processes' records alone
+            t0, t1 = min(p["start"] for p in procs), max(p["end"] for p in procs)
+            print(f"no run.json: a partial run, {len(procs)} processes; wall and CPU from their records")
+            meta = {"wall": t1 - t0, "cpu": sum(p["cpu_s"] for p in procs), "cores": args.cores, "t0": t0}
+        report(procs, meta["wall"], meta["cpu"], meta["cores"], meta["t0"])
         return
     work = tempfile.mkdtemp(prefix="paper_from_clean.")
     try:
