@@ -85,7 +85,8 @@ def test_a_short_paper_on_slurm_gives_the_local_runs_summaries_and_tables_cell_f
     # every job but the local target rule `all` went to SLURM, each once, and all completed
     assert done and done[-1][0] == done[-1][1], log[-3000:]
     assert len(submitted) == len(set(submitted)) == int(done[-1][1]) - 1, log[-3000:]
-    assert sorted(os.listdir(cluster / "results" / "tiny" / "batches")) == ["1.parquet", "9.parquet"]
+    # batch_size 1: a batch per point, by its hash's first bit (250's starts 9: batch 8; 290's 1: batch 0)
+    assert sorted(os.listdir(cluster / "results" / "tiny" / "batches")) == ["0.parquet", "8.parquet"]
 
     t0 = time.monotonic()
     ran = snakemake(local, conf=short_paper)
