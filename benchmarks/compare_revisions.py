@@ -3,7 +3,7 @@
     python benchmarks/compare_revisions.py REV [--repeats 41] [overrides ...]
 
 REV's model/ and conf/ are taken from git into a scratch folder and imported
-as a second package, so both loops (and the minimal kernel, the yardstick of
+as a second package, so both loops (and the floor kernel, the yardstick of
 benchmarks/minimal_kernel.py) run alternately in the same process on the same
 machine load: on a shared machine that is the only comparison of two versions
 that means anything. Each loop runs the reference config of its own revision;
@@ -31,7 +31,7 @@ sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 import minimal_kernel  # noqa: E402
 
 import model  # noqa: E402
-from model import battery, timeloop  # noqa: E402
+from model import battery, thermal, timeloop  # noqa: E402
 
 
 def _import_revision(rev: str, scratch: str):
@@ -64,29 +64,29 @@ def main() -> None:
 
         dt = cfg.sim.dt_s
         pp = battery.params(cfg.battery, dt)
-        state0 = battery.initial_state(cfg.battery, pp)
+        hp = thermal.params(cfg.battery, dt)
         currents = np.ascontiguousarray(here.signals["pack_current_a"][1 : here.steps + 1])
-        minimal_kernel._run_minimal(pp, state0, dt, currents)
+        minimal_kernel._run_floor(cfg, pp, hp, dt, currents)
 
         new_s, old_s, min_s = [], [], []
         for _ in range(args.repeats):  # alternating, so all three see the same machine load
             new_s.append(timeloop.run(cfg).cpu_time_s)
             old = other_loop.run(cfg_other)
             old_s.append(getattr(old, "cpu_time_s", old.wall_time_s))  # revisions before cpu_time_s: wall
-            min_s.append(minimal_kernel._run_minimal(pp, state0, dt, currents)[1])
+            min_s.append(minimal_kernel._run_floor(cfg, pp, hp, dt, currents)[1])
 
     med = {k: statistics.median(v) for k, v in (("new", new_s), ("old", old_s), ("min", min_s))}
     cells = pp.capacity_c.size
     print(f"thread CPU time, medians of {args.repeats} alternating runs ({here.steps} steps x {cells} cells):")
     print(
         f"  this checkout   {med['new'] * 1e3:8.2f} ms  (fastest {min(new_s) * 1e3:.2f})  "
-        f"{med['new'] / med['min']:.2f}x the minimal kernel"
+        f"{med['new'] / med['min']:.2f}x the floor kernel"
     )
     print(
         f"  {args.rev:<15} {med['old'] * 1e3:8.2f} ms  (fastest {min(old_s) * 1e3:.2f})  "
-        f"{med['old'] / med['min']:.2f}x the minimal kernel"
+        f"{med['old'] / med['min']:.2f}x the floor kernel"
     )
-    print(f"  minimal kernel  {med['min'] * 1e3:8.2f} ms  (fastest {min(min_s) * 1e3:.2f})")
+    print(f"  floor kernel    {med['min'] * 1e3:8.2f} ms  (fastest {min(min_s) * 1e3:.2f})")
     print(f"  this checkout / {args.rev}: {med['new'] / med['old']:.3f}")
 
 

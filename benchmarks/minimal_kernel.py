@@ -1,15 +1,19 @@
-"""The yardstick of the time loop: the same cell work and nothing else.
+"""The yardstick of the time loop: the cell update alone, vectorised over the cells of a group.
 
     python benchmarks/minimal_kernel.py [--repeats 11] [overrides ...]
 
-The minimal kernel takes the pack current of every step from a full run and
+The floor kernel takes the pack current of every step from a full run and
 does only what the physics of the pack needs: each cell's current from its
 group's voltage, its RC branch and SOC advanced exactly (Eq. 9, 11), its
-Thevenin equivalent for the next step from the SOC tables (Eq. 8, 10), and
-the groups' Norton sums. No limits, no loss or throughput bookkeeping, no
-extremes, no recording. It must reproduce the full loop's cell currents (to
-1e-12 A); then the two are timed side by side, alternating, in one process,
-and the script prints the medians and the ratio (target: loop within 1.2x).
+Thevenin equivalent for the next step from its table segment (Eq. 8, 10),
+and the groups' Norton sums, in one pass over a group's cells that LLVM runs
+four cells at a time (the model's own helpers: battery._segment_tables,
+_gamma_series, and keep_segments / group_equivalents where a cell changes
+segment). No limits, no loss or throughput bookkeeping, no extremes, no
+module sums, no recording. It must end on the full loop's cell SOCs (to
+1e-12); then the two are timed side by side, alternating, in one process,
+and the script prints the medians, the loop's cost per cell-step beside its
+target (LOOP_TARGET_NS) and the loop's ratio to the floor.
 
 Both are timed twice over: by the wall clock and by the thread's CPU time.
 On a shared machine the wall clock also counts the time the thread waited for
@@ -29,84 +33,65 @@ import sys
 import time
 
 import numpy as np
-from numba import njit
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 import model  # noqa: E402
-from model import battery, timeloop  # noqa: E402
+from model import battery, thermal, timeloop  # noqa: E402
+from model.jit import cell_kernel  # noqa: E402
 
-TARGET_RATIO = 1.2
-
-
-@njit(cache=True, error_model="numpy", fastmath=True, inline="always")
-def _equivalent(s, v_rc, scale, soc_bp, lines, dt):
-    k = 0
-    for b in range(1, soc_bp.size - 1):
-        k += s > soc_bp[b]
-    ocv = lines[0, k] + lines[1, k] * s
-    r0 = scale * (lines[2, k] + lines[3, k] * s)
-    r1 = scale * (lines[4, k] + lines[5, k] * s)
-    tau = lines[6, k] + lines[7, k] * s
-    x = dt / tau
-    if x < 0.01:
-        gamma = 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0 - x / 720.0))))
-        a = 1.0 - x * gamma
-    else:
-        a = np.exp(-x)
-        gamma = (1.0 - a) / x
-    return ocv - gamma * v_rc, 1.0 / (r0 + r1 * (1.0 - gamma)), r1, a
+LOOP_TARGET_NS = 8.0  # issue 23: the loop's cost per cell-step on this machine
 
 
-@njit(cache=True, error_model="numpy", fastmath=True)
-def minimal_pack(soc, v_rc, r_scale, inv_cap, soc_bp, lines, dt, currents, cell_current):
-    """Apply currents[n] in step n; cell_current gets the cell currents of the last step."""
-    n_g, n_p = soc.shape
-    e = np.empty((n_g, n_p))
-    inv_r = np.empty((n_g, n_p))
-    r1 = np.empty((n_g, n_p))
-    a = np.empty((n_g, n_p))
-    e_g = np.empty(n_g)
-    r_g = np.empty(n_g)
-    for g in range(n_g):
-        cond = 0.0
-        cur = 0.0
-        for j in range(n_p):
-            e[g, j], inv_r[g, j], r1[g, j], a[g, j] = _equivalent(
-                soc[g, j], v_rc[g, j], r_scale[g, j], soc_bp, lines, dt
-            )
-            cond += inv_r[g, j]
-            cur += e[g, j] * inv_r[g, j]
-        r_g[g] = 1.0 / cond
-        e_g[g] = cur / cond
+@cell_kernel
+def floor_pack(state, p, dt, w, currents):
+    """Apply currents[n] in step n to the pack (state, w from battery.rest), the cell update and nothing else."""
+    soc_a, vrc_a, r_scale, inv_cap = state.soc, state.v_rc, p.r_scale, p.inv_capacity_per_c
+    e_a, inv_r_a, r1_a, a_a = w.e, w.inv_r, w.r1, w.a
+    sl, low, high, e_g, r_g = w.segment_lines, w.segment_low, w.segment_high, w.e_group, w.r_group
+    n_p = soc_a.shape[1]
     for n in range(currents.size):
         current = currents[n]
-        for g in range(n_g):
+        for g in range(e_g.size):
             vg = e_g[g] - r_g[g] * current
-            cond = 0.0
-            cur = 0.0
+            conductance = 0.0
+            current_sum = 0.0
+            redo = 0
             for j in range(n_p):
-                i = (e[g, j] - vg) * inv_r[g, j]
-                cell_current[g, j] = i
-                v_inf = r1[g, j] * i
-                v1 = v_inf + (v_rc[g, j] - v_inf) * a[g, j]
-                v_rc[g, j] = v1
-                s = soc[g, j] - i * dt * inv_cap[g, j]
-                soc[g, j] = s
-                e[g, j], inv_r[g, j], r1[g, j], a[g, j] = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt)
-                cond += inv_r[g, j]
-                cur += e[g, j] * inv_r[g, j]
-            r_g[g] = 1.0 / cond
-            e_g[g] = cur / cond
+                i = (e_a[g, j] - vg) * inv_r_a[g, j]
+                v_inf = r1_a[g, j] * i
+                v1 = v_inf + (vrc_a[g, j] - v_inf) * a_a[g, j]
+                vrc_a[g, j] = v1
+                s = soc_a[g, j] - i * dt * inv_cap[g, j]
+                soc_a[g, j] = s
+                redo += (s <= low[g, j]) | (s > high[g, j])
+                ocv, r0, r1, tau = battery._segment_tables(sl, g, j, s, r_scale[g, j])
+                x = dt / tau
+                gamma = battery._gamma_series(x)
+                redo += not (x < battery.SERIES_LIMIT)
+                e = ocv - gamma * v1
+                inv_r = 1.0 / (r0 + r1 * (1.0 - gamma))
+                e_a[g, j] = e
+                inv_r_a[g, j] = inv_r
+                r1_a[g, j] = r1
+                a_a[g, j] = 1.0 - x * gamma
+                conductance += inv_r
+                current_sum += e * inv_r
+            if redo:
+                battery.keep_segments(g, soc_a, p, w)
+                conductance, current_sum = battery.group_equivalents(g, state, p, dt, w, False)
+            r_g[g] = 1.0 / conductance
+            e_g[g] = current_sum / conductance
 
 
-def _run_minimal(pp, state0, dt, currents):
-    """(wall s, thread CPU s, the last step's cell currents)."""
-    soc, v_rc = state0.soc.copy(), state0.v_rc.copy()
-    out = np.zeros_like(soc)
+def _run_floor(cfg, pp, hp, dt, currents):
+    """(wall s, thread CPU s, the cells' SOC at the end)."""
+    state = battery.initial_state(cfg.battery, pp)
+    w = battery.work_arrays(pp)
+    battery.rest(state, pp, dt, w, hp)
     t0, c0 = time.perf_counter(), time.thread_time()
-    minimal_pack(soc, v_rc, pp.r_scale, pp.inv_capacity_per_c, pp.soc_bp, pp.lines, dt, currents, out)
-    return time.perf_counter() - t0, time.thread_time() - c0, out
+    floor_pack(state, pp, dt, w, currents)
+    return time.perf_counter() - t0, time.thread_time() - c0, state.soc
 
 
 def report(label: str, loop_s: list[float], minimal_s: list[float], cell_steps: int) -> float:
@@ -115,9 +100,9 @@ def report(label: str, loop_s: list[float], minimal_s: list[float], cell_steps: 
     ratios = sorted(a / b for a, b in zip(loop_s, minimal_s, strict=True))
     print(f"  {label}:")
     print(f"    time loop       {ml * 1e3:8.2f} ms  ({ml / cell_steps * 1e9:.1f} ns per cell-step)")
-    print(f"    minimal kernel  {mm * 1e3:8.2f} ms  ({mm / cell_steps * 1e9:.1f} ns per cell-step)")
+    print(f"    floor kernel    {mm * 1e3:8.2f} ms  ({mm / cell_steps * 1e9:.1f} ns per cell-step)")
     print(
-        f"    loop / minimal  {ml / mm:.3f}x (fastest of each {min(loop_s) / min(minimal_s):.3f}x; "
+        f"    loop / floor    {ml / mm:.3f}x (fastest of each {min(loop_s) / min(minimal_s):.3f}x; "
         f"per-pair ratios {ratios[0]:.2f} to {ratios[-1]:.2f}, median {statistics.median(ratios):.3f})"
     )
     return statistics.median(ratios)
@@ -130,34 +115,40 @@ def main() -> None:
     args = ap.parse_args()
 
     cfg = model.to_config(model.compose(args.overrides))
+    if cfg.battery.thermal.model != "isothermal" or cfg.battery.cell.r2_ohm:
+        raise SystemExit(
+            "the floor kernel is the isothermal pack's, with one RC branch: no battery.thermal or 2-RC cell"
+        )
     dt = cfg.sim.dt_s
     pp = battery.params(cfg.battery, dt)
-    state0 = battery.initial_state(cfg.battery, pp)
+    hp = thermal.params(cfg.battery, dt)
 
-    # the full loop, recording every cell at every step, gives the currents to apply and to match
-    recorded = model.compose([*args.overrides, "sim.record_cells=true", f"sim.output_dt_s={dt}"])
+    # the full loop gives the currents to apply, every step, and the cells' SOC to end on
+    recorded = model.compose([*args.overrides, f"sim.output_dt_s={dt}"])
     raw = timeloop.run(recorded)
     currents = raw.signals["pack_current_a"][1 : raw.steps + 1].copy()
-    *_, cells = _run_minimal(pp, state0, dt, currents)
-    diff = float(np.max(np.abs(cells - raw.cells[0, raw.steps])))
-    print(f"cell currents of the last step, minimal kernel vs the loop: max |difference| {diff:.2e} A")
+    *_, soc = _run_floor(cfg, pp, hp, dt, currents)
+    diff = float(np.max(np.abs(soc - raw.soc_cells_final)))
+    print(f"cells' SOC at the end, floor kernel vs the loop: max |difference| {diff:.2e}")
     if diff > 1e-12:
-        raise SystemExit("the minimal kernel does not reproduce the loop; the comparison would be meaningless")
+        raise SystemExit("the floor kernel does not reproduce the loop; the comparison would be meaningless")
 
-    loop_wall, loop_cpu, min_wall, min_cpu = [], [], [], []
+    loop_wall, loop_cpu, floor_wall, floor_cpu = [], [], [], []
     for _ in range(args.repeats):  # alternating, so both see the same machine load
         r = timeloop.run(cfg)
         loop_wall.append(r.wall_time_s)
         loop_cpu.append(r.cpu_time_s)
-        wall, cpu, _ = _run_minimal(pp, state0, dt, currents)
-        min_wall.append(wall)
-        min_cpu.append(cpu)
+        wall, cpu, _ = _run_floor(cfg, pp, hp, dt, currents)
+        floor_wall.append(wall)
+        floor_cpu.append(cpu)
     cell_steps = raw.steps * pp.capacity_c.size
     print(f"{raw.steps} steps x {pp.capacity_c.size} cells, medians of {args.repeats} alternating runs:")
-    report("wall clock", loop_wall, min_wall, cell_steps)
-    ratio = report("thread CPU time (the verdict: the median per-pair ratio)", loop_cpu, min_cpu, cell_steps)
-    verdict = "met" if ratio <= TARGET_RATIO else "NOT met"
-    print(f"  median per-pair ratio {ratio:.3f}x, target <= {TARGET_RATIO}x -> {verdict}")
+    report("wall clock", loop_wall, floor_wall, cell_steps)
+    ratio = report("thread CPU time (the verdict: the median per-pair ratio)", loop_cpu, floor_cpu, cell_steps)
+    loop_ns = statistics.median(loop_cpu) / cell_steps * 1e9
+    verdict = "met" if loop_ns <= LOOP_TARGET_NS else "NOT met"
+    print(f"  the loop: {loop_ns:.2f} ns per cell-step of thread CPU, target <= {LOOP_TARGET_NS} ns -> {verdict}")
+    print(f"  the loop / the floor: {ratio:.3f}x (median per-pair ratio; what the loop does beyond the cells)")
 
 
 if __name__ == "__main__":

@@ -114,15 +114,19 @@ def main() -> int:
         flush=True,
     )
 
-    dry_s, dry, _ = timed([*smk, "-n", TARGET], scratch)
+    dry_s, dry, dry_rss = timed([*smk, "-n", TARGET], scratch)
     if dry.returncode != 0:
         print(dry.stdout[-3000:], dry.stderr[-3000:])
         return 1
+    print(f"  snakemake -n from clean: {dry_s:.1f} s", flush=True)
+    dry2_s, *_ = timed([*smk, "-n", TARGET], scratch)
+    print(f"  snakemake -n again (the plan kept): {dry2_s:.1f} s; now the run from clean ...", flush=True)
     run_s, run, rss_max = timed([*smk, TARGET], scratch)
     if run.returncode != 0:
         print(run.stdout[-3000:], run.stderr[-3000:])
         return 1
-    noop_s, noop, _ = timed([*smk, TARGET], scratch)
+    noop_s, noop, noop_rss = timed([*smk, TARGET], scratch)
+    progress_lines = len(re.findall(r"points/s, ETA", run.stdout + run.stderr))
     kernel = kernel_median_s(root)
     floor = kernel * args.points / args.cores
     job_peaks = [
@@ -140,10 +144,22 @@ def main() -> int:
         re.findall(r"Finished job \d+", run.stdout + run.stderr)
     )
 
+    large = args.points >= 100_000  # issue 23's targets for 10^5 points; below, those of 10^4
     rows = [
-        ("snakemake -n (from clean)", f"{dry_s:.1f} s", "<= 10 s"),
-        ("full run from clean", f"{run_s:.0f} s ({run_s / 60:.1f} min, {jobs} jobs)", "<= 15 min"),
+        ("snakemake -n (from clean)", f"{dry_s:.1f} s", "<= 5 s" if large else "<= 10 s"),
+        ("snakemake -n again (the plan kept)", f"{dry2_s:.1f} s", "<= 5 s" if large else ""),
+        (
+            "full run from clean",
+            f"{run_s:.0f} s ({run_s / 60:.1f} min, {jobs} jobs)",
+            "<= 45 min" if large else "<= 15 min",
+        ),
+        ("  progress lines shown during it", f"{progress_lines}", ""),
         ("no-op rerun", f"{noop_s:.1f} s", "<= 5 s"),
+        (
+            "main process peak memory (-n, no-op)",
+            f"{dry_rss:.0f} MB, {noop_rss:.0f} MB ({noop_rss * 1024 / args.points:.1f} KB per point)",
+            "",
+        ),
         ("kernel median (reference config)", f"{kernel * 1000:.0f} ms", ""),
         ("kernel floor (median x points / cores)", f"{floor:.0f} s", ""),
         ("wall / floor", f"{run_s / floor:.2f}", "<= 2"),

@@ -43,6 +43,12 @@ LIMIT_REGEN = -1  # charge: a cell at its maximum voltage or SOC, or the pack fu
 LIMIT_TEMPERATURE = 4  # discharge: the BMS derating for the hottest cell's temperature (battery.thermal)
 
 BALANCING_MODES = {name: code for code, name in enumerate(BALANCING_MODE_NAMES)}  # name -> the kernels' code
+# The isothermal step keeps each cell's table segment (StepCoefficients.segment_lines): 8 rows of lines (OCV,
+# R0, R1, tau1: intercept, slope) and 4 of lines_rc2. Its bounds are finite sentinels, not infinities: the cell
+# kernels compile with fastmath, which lets LLVM assume that no value is infinite.
+SEGMENT_ROWS = 12
+SEGMENT_UNSET = 1e300  # low bound of an empty cache, and the open ends of the first and last segments
+SERIES_LIMIT = 0.01  # dt/tau below which the step average of an RC decay is its Taylor series (_gamma_series)
 
 
 class PackParams(NamedTuple):
@@ -98,6 +104,9 @@ class StepCoefficients(NamedTuple):
     cell_lines: np.ndarray  # (G, P, 10) battery.thermal: each cell's tables at its temperature (thermal.read_tables)
     cell_lines_rc2: np.ndarray  # (G, P, 4) battery.thermal with two_rc: the second branch's (thermal.read_tables_rc2)
     line_segment: np.ndarray  # (G, P) int, the SOC segment they were read on
+    segment_lines: np.ndarray  # (G, 12, P) isothermal: each cell's segment of lines and lines_rc2, rows before cells
+    segment_low: np.ndarray  # (G, P) the SOC above which that segment holds (SEGMENT_UNSET: none cached)
+    segment_high: np.ndarray  # (G, P) and up to which it holds
     line_temperature_k: np.ndarray  # (G, P) K, and the temperature
     e_group: np.ndarray  # (G,) V
     r_group: np.ndarray  # (G,) Ohm
@@ -227,8 +236,11 @@ def work_arrays(p: PackParams) -> StepCoefficients:
     }
     size["cell_lines"] = (*shape, thermal.LINE_VALUES)
     size["cell_lines_rc2"] = (*shape, thermal.LINE_VALUES_RC2)
+    size["segment_lines"] = (shape[0], SEGMENT_ROWS, shape[1])
     arrays = {name: np.zeros(n) for name, n in size.items()}
     arrays["line_segment"] = np.zeros(shape, np.int64)
+    arrays["segment_low"] = np.full(shape, SEGMENT_UNSET)  # no SOC lies in (UNSET, -UNSET]: read at the first step
+    arrays["segment_high"] = np.full(shape, -SEGMENT_UNSET)
     return StepCoefficients(**arrays)
 
 
@@ -274,14 +286,21 @@ def pack_soc(soc: np.ndarray, p: PackParams) -> float:
 
 
 @inline_kernel
+def _gamma_series(x):
+    """(1 - exp(-x))/x by its Taylor series: exact to double precision for x < SERIES_LIMIT, and free of
+    branches and calls, so that a loop over cells that uses it can be vectorised."""
+    return 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0 - x / 720.0))))
+
+
+@inline_kernel
 def _expm1_ratio(x):
     """(exp(-x), (1 - exp(-x))/x) for x = dt/tau > 0.
 
     For the small x of a 0.1 s step (dt/tau < 0.01) the Taylor series is exact
     to double precision and several times cheaper than exp and a division.
     """
-    if x < 0.01:
-        g = 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0 - x / 720.0))))
+    if x < SERIES_LIMIT:
+        g = _gamma_series(x)
         return 1.0 - x * g, g
     a = math.exp(-x)
     return a, (1.0 - a) / x
@@ -304,17 +323,6 @@ def _store_equivalent(ocv, r0, r1, tau, v_rc, dt, w, g, j):
     w.a[g, j] = a
     w.ocv[g, j] = ocv
     return e, inv_r
-
-
-@inline_cell_kernel
-def _equivalent(s, v_rc, scale, soc_bp, lines, dt, w, g, j):
-    """_store_equivalent of cell (g, j) at SOC s, from the pack's 1-D tables (the paper's isothermal cell)."""
-    k = thermal.segment(s, soc_bp)
-    ocv = lines[0, k] + lines[1, k] * s  # Eq. (10)
-    r0 = scale * (lines[2, k] + lines[3, k] * s)
-    r1 = scale * (lines[4, k] + lines[5, k] * s)
-    tau = lines[6, k] + lines[7, k] * s
-    return _store_equivalent(ocv, r0, r1, tau, v_rc, dt, w, g, j)
 
 
 @inline_cell_kernel
@@ -346,19 +354,6 @@ def _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, v_rc, v_rc2, dt, w, g, j):
 
 
 @inline_cell_kernel
-def _equivalent_2rc(s, v_rc, v_rc2, scale, soc_bp, lines, lines_rc2, dt, w, g, j):
-    """_equivalent of a cell with a second RC branch (lines_rc2: R2 and tau2), the paper's isothermal cell."""
-    k = thermal.segment(s, soc_bp)
-    ocv = lines[0, k] + lines[1, k] * s
-    r0 = scale * (lines[2, k] + lines[3, k] * s)
-    r1 = scale * (lines[4, k] + lines[5, k] * s)
-    tau = lines[6, k] + lines[7, k] * s
-    r2 = scale * (lines_rc2[0, k] + lines_rc2[1, k] * s)
-    tau2 = lines_rc2[2, k] + lines_rc2[3, k] * s
-    return _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, v_rc, v_rc2, dt, w, g, j)
-
-
-@inline_cell_kernel
 def _equivalent_lines_2rc(s, v_rc, v_rc2, scale, dt, cell_lines, cell_lines_rc2, w, g, j):
     """_equivalent_lines of a cell with a second RC branch (battery.thermal.model=lumped)."""
     ocv = cell_lines[g, j, 0] + cell_lines[g, j, 1] * s
@@ -368,6 +363,67 @@ def _equivalent_lines_2rc(s, v_rc, v_rc2, scale, dt, cell_lines, cell_lines_rc2,
     r2 = scale * (cell_lines_rc2[g, j, 0] + cell_lines_rc2[g, j, 1] * s)
     tau2 = cell_lines_rc2[g, j, 2] + cell_lines_rc2[g, j, 3] * s
     return _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, v_rc, v_rc2, dt, w, g, j)
+
+
+@inline_cell_kernel
+def _segment_tables(sl, g, j, s, scale):
+    """(OCV, R0, R1, tau1) of cell (g, j) at SOC s from its kept segment (Eq. 10), R scaled by the cell's spread."""
+    ocv = sl[g, 0, j] + sl[g, 1, j] * s
+    r0 = scale * (sl[g, 2, j] + sl[g, 3, j] * s)
+    r1 = scale * (sl[g, 4, j] + sl[g, 5, j] * s)
+    tau = sl[g, 6, j] + sl[g, 7, j] * s
+    return ocv, r0, r1, tau
+
+
+@inline_cell_kernel
+def _segment_tables_rc2(sl, g, j, s, scale):
+    """(R2, tau2) of cell (g, j) at SOC s from its kept segment."""
+    return scale * (sl[g, 8, j] + sl[g, 9, j] * s), sl[g, 10, j] + sl[g, 11, j] * s
+
+
+@cell_kernel
+def keep_segments(g, soc_a, p, w):
+    """Keep, for each cell of group g whose SOC left its kept segment, the segment that holds it now."""
+    soc_bp, lines, lines_rc2, sl, low, high = (
+        p.soc_bp,
+        p.lines,
+        p.lines_rc2,
+        w.segment_lines,
+        w.segment_low,
+        w.segment_high,
+    )
+    last = soc_bp.size - 2
+    for j in range(soc_a.shape[1]):
+        s = soc_a[g, j]
+        if s > low[g, j] and s <= high[g, j]:
+            continue
+        k = thermal.segment(s, soc_bp)
+        low[g, j] = soc_bp[k] if k > 0 else -SEGMENT_UNSET
+        high[g, j] = soc_bp[k + 1] if k < last else SEGMENT_UNSET
+        for r in range(8):
+            sl[g, r, j] = lines[r, k]
+        for r in range(4):
+            sl[g, 8 + r, j] = lines_rc2[r, k]
+
+
+@cell_kernel
+def group_equivalents(g, state, p, dt, w, two_rc):
+    """_store_equivalent (or its _2rc) of every cell of group g, from their kept segments: the exact step,
+    exp and all; return the group's (conductance, sum of E_j / r_j)."""
+    soc_a, vrc_a, vrc2_a, r_scale, sl = state.soc, state.v_rc, state.v_rc2, p.r_scale, w.segment_lines
+    conductance = 0.0
+    current_sum = 0.0
+    for j in range(soc_a.shape[1]):
+        s = soc_a[g, j]
+        ocv, r0, r1, tau = _segment_tables(sl, g, j, s, r_scale[g, j])
+        if two_rc:
+            r2, tau2 = _segment_tables_rc2(sl, g, j, s, r_scale[g, j])
+            e, inv_r = _store_equivalent_2rc(ocv, r0, r1, tau, r2, tau2, vrc_a[g, j], vrc2_a[g, j], dt, w, g, j)
+        else:
+            e, inv_r = _store_equivalent(ocv, r0, r1, tau, vrc_a[g, j], dt, w, g, j)
+        conductance += inv_r
+        current_sum += e * inv_r
+    return conductance, current_sum
 
 
 @inline_kernel
@@ -412,6 +468,9 @@ def rest(state, p, dt, w, thermal_p):
             current_sum = 0.0
             q_g = 0.0
             t_g = 0.0
+            if not thermal_p.lumped:
+                keep_segments(g, soc_a, p, w)
+                conductance, current_sum = group_equivalents(g, state, p, dt, w, p.two_rc)
             for j in range(n_p):
                 s = soc_a[g, j]
                 if thermal_p.lumped:
@@ -438,14 +497,8 @@ def rest(state, p, dt, w, thermal_p):
                     t_g += temp
                     t_lo = min(t_lo, temp)
                     t_hi = max(t_hi, temp)
-                elif p.two_rc:
-                    e, inv_r = _equivalent_2rc(
-                        s, vrc_a[g, j], vrc2_a[g, j], r_scale[g, j], p.soc_bp, p.lines, p.lines_rc2, dt, w, g, j
-                    )
-                else:
-                    e, inv_r = _equivalent(s, vrc_a[g, j], r_scale[g, j], p.soc_bp, p.lines, dt, w, g, j)
-                conductance += inv_r
-                current_sum += e * inv_r
+                    conductance += inv_r
+                    current_sum += e * inv_r
                 q_g += s * capacity[g, j]
                 w.i[g, j] = 0.0
             rg = 1.0 / conductance
@@ -597,11 +650,12 @@ def _pack_step(lumped, two_rc):
 
     def step(state, p, dt, w, current, track_cells, thermal_p):
         soc_a, vrc_a, thr_a, temp_a = state.soc, state.v_rc, state.throughput, state.temperature
-        vrc2_a, r2_a, a2_a, cl2, lines2 = state.v_rc2, w.r2, w.a2, w.cell_lines_rc2, p.lines_rc2
+        vrc2_a, r2_a, a2_a, cl2 = state.v_rc2, w.r2, w.a2, w.cell_lines_rc2
         surface2 = thermal_p.surface_rc2
         e_a, inv_r_a, r0_a, r1_a, a_a, ocv_a, i_a = w.e, w.inv_r, w.r0, w.r1, w.a, w.ocv, w.i
         cl, seg_a, t_ref_a = w.cell_lines, w.line_segment, w.line_temperature_k
-        inv_cap, r_scale, soc_bp, lines = p.inv_capacity_per_c, p.r_scale, p.soc_bp, p.lines
+        inv_cap, r_scale, soc_bp = p.inv_capacity_per_c, p.r_scale, p.soc_bp
+        sl, low, high = w.segment_lines, w.segment_low, w.segment_high
         e_g, r_g, v_g, q_g, x_g, t_grp = w.e_group, w.r_group, w.v_group, w.charge_group, w.x_group, w.t_group
         t_bp, surface, tolerance, reversible = (
             thermal_p.t_bp,
@@ -651,6 +705,8 @@ def _pack_step(lumped, two_rc):
             conductance = 0.0
             current_sum = 0.0
             t_sum = 0.0
+            moved = 0  # cells whose SOC left their kept segment (isothermal)
+            inexact = 0  # and RC branches too fast for the series
             for j in range(n_p):
                 i = (e_a[g, j] - vg) * inv_r_a[g, j]
                 v_inf = r1_a[g, j] * i
@@ -667,7 +723,6 @@ def _pack_step(lumped, two_rc):
                 soc_a[g, j] = s
                 if track_cells:
                     i_a[g, j] = i
-                    thr_a[g, j] += abs(i) * dt
                 if lumped:
                     t0 = temp_a[g, j]
                     q = (ocv_a[g, j] - vg) * i  # the cell's loss: R0 i^2 and what enters its RC branch
@@ -690,12 +745,43 @@ def _pack_step(lumped, two_rc):
                         e, inv_r = _equivalent_lines_2rc(s, v1, v2, r_scale[g, j], dt, cl, cl2, w, g, j)
                     else:
                         e, inv_r = _equivalent_lines(s, v1, r_scale[g, j], dt, cl, w, g, j)
-                elif two_rc:
-                    e, inv_r = _equivalent_2rc(s, v1, v2, r_scale[g, j], soc_bp, lines, lines2, dt, w, g, j)
                 else:
-                    e, inv_r = _equivalent(s, v1, r_scale[g, j], soc_bp, lines, dt, w, g, j)
+                    # The equivalent from the cell's kept segment and the series of the RC average, with no
+                    # branch or call, so that LLVM vectorises this loop over the group's cells; a cell that
+                    # left its segment, or an RC branch fast enough for the series to be inexact, has the
+                    # group done again below, exactly.
+                    moved += (s <= low[g, j]) | (s > high[g, j])
+                    ocv, r0, r1, tau = _segment_tables(sl, g, j, s, r_scale[g, j])
+                    x = dt / tau
+                    gamma = _gamma_series(x)
+                    inexact += not (x < SERIES_LIMIT)
+                    e = ocv - gamma * v1  # as _store_equivalent (and its _2rc) write it
+                    r_eq = r0 + r1 * (1.0 - gamma)
+                    if two_rc:
+                        r2, tau2 = _segment_tables_rc2(sl, g, j, s, r_scale[g, j])
+                        x2 = dt / tau2
+                        gamma2 = _gamma_series(x2)
+                        inexact += not (x2 < SERIES_LIMIT)
+                        e -= gamma2 * v2
+                        r_eq += r2 * (1.0 - gamma2)
+                        r2_a[g, j] = r2
+                        a2_a[g, j] = 1.0 - x2 * gamma2
+                    inv_r = 1.0 / r_eq
+                    e_a[g, j] = e
+                    inv_r_a[g, j] = inv_r
+                    r0_a[g, j] = r0
+                    r1_a[g, j] = r1
+                    a_a[g, j] = 1.0 - x * gamma
+                    ocv_a[g, j] = ocv
                 conductance += inv_r
                 current_sum += e * inv_r
+            if track_cells:
+                for j in range(n_p):
+                    thr_a[g, j] += abs(i_a[g, j]) * dt
+            if not lumped and (moved or inexact):
+                if moved:
+                    keep_segments(g, soc_a, p, w)
+                conductance, current_sum = group_equivalents(g, state, p, dt, w, two_rc)
             if lumped:
                 # what the group's cells warmed; t_mean is the mean they started from, so their conduction
                 # flows, k (t_mean - t0), sum to zero and move no heat in or out of the group
@@ -770,6 +856,13 @@ stays in the cell loop: the polarisation is what the cells release less
 what reaches their groups' terminals and less R0 i^2, which the exact RC
 step makes equal to int v_rc i dt; a group's charge follows from its
 current alone, since its cells' currents add up to it.
+
+The isothermal cells read their tables from the segment each keeps
+(w.segment_lines, keep_segments), so that the loop over a group's cells
+has no branch and no call and runs four cells at a time (model/jit.py,
+"Vectorised cell loops"); a group where a cell left its segment, or where
+dt/tau is too large for the series of the RC average, is done again
+exactly (group_equivalents).
 """
 
 ADVANCE_THERMAL_DOC = """advance() with a temperature per cell (battery.thermal.model=lumped; see model/thermal.py).

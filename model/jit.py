@@ -36,6 +36,18 @@ others wait and then load what it saved. The lock is the kernel's own process's 
 killed while holding it releases it, and where the folder cannot be locked (a filesystem without
 ``flock``) every job compiles as before.
 
+**Vectorised cell loops.** The isothermal cell loop (battery.advance) is written without branches or
+calls so that LLVM can run it on four cells at once (AVX2), but LLVM's cost model refuses it: numba
+cannot tell LLVM that two arrays never overlap (C's ``restrict``), so every pair of the loop's dozen
+arrays needs a check at run time, which the model prices above the gain. Measured, the vector loop
+with its checks is about twice as fast (``benchmarks/reference_run.py``). So the model's kernels are
+compiled with ``VECTOR_WIDTH`` forced on LLVM (``--force-vector-width``, set for their compiles only,
+``_forced_width``): the width is forced, the legality is not, and a loop that cannot be vectorised
+exactly (a call, a floating-point sum in a kernel without fastmath) is compiled as before. Only the cell
+kernels, compiled with fastmath, sum in another order for it, in the last bits. LLVM reports each loop
+it could not vectorise at the forced width on stderr; those lines are dropped, anything else it prints
+is passed on.
+
 **A damaged cache entry** (a file cut short by a full disk or a killed copy) is
 read as missing, with a warning naming it: the kernel is compiled again and
 numba rewrites the entry, where numba alone fails every run on it.
@@ -53,6 +65,7 @@ try:
 except ImportError:  # not POSIX: no lock, every process compiles for itself
     fcntl = None
 
+import llvmlite.binding
 from numba import config, njit, types
 from numba.core.caching import FunctionCache, IndexDataCacheFile
 from numba.extending import intrinsic
@@ -68,6 +81,8 @@ def cpu_key() -> str:
     safe = "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name) or "cpu"
     return f"{safe}-{hashlib.sha256(features.encode()).hexdigest()[:8]}"
 
+
+VECTOR_WIDTH = 4  # doubles in an AVX2 register
 
 MODEL_DIR = os.path.dirname(os.path.abspath(__file__))
 KEEP_SOURCE_VERSIONS = 4  # cache subfolders kept per CPU: a few checkouts' worth when switching branches
@@ -172,14 +187,57 @@ class _CheckedCache(FunctionCache):
         self._cache_file.__class__ = _CheckedCacheFile
 
 
+_compiling = 0  # depth of the model's compiles in progress: a kernel compiles the kernels it calls
+
+
+@contextlib.contextmanager
+def _forced_width():
+    """The vector width forced on LLVM while a kernel of the model compiles, and LLVM's remarks on the
+    loops it could not vectorise dropped from stderr (the module's docstring)."""
+    global _compiling
+    if _compiling:
+        _compiling += 1
+        try:
+            yield
+        finally:
+            _compiling -= 1
+        return
+    import tempfile
+
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as caught:
+        os.dup2(caught.fileno(), 2)
+        llvmlite.binding.set_option("ebaja", f"--force-vector-width={VECTOR_WIDTH}")
+        _compiling = 1
+        try:
+            yield
+        finally:
+            _compiling = 0
+            llvmlite.binding.set_option("ebaja", "--force-vector-width=0")  # 0: LLVM's own choice again
+            os.dup2(saved, 2)
+            os.close(saved)
+            caught.seek(0)
+            rest = [line for line in caught.read().splitlines(True) if not line.startswith(b"remark: ")]
+            if rest:
+                os.write(2, b"".join(rest))
+
+
 def _cached(**options):
-    """njit(cache=True, **options), whose cache reads a damaged entry as missing (_CheckedCacheFile)."""
+    """njit(cache=True, **options), whose cache reads a damaged entry as missing (_CheckedCacheFile), compiled
+    with the vector width forced (_forced_width)."""
     compile_ = njit(**options)
 
     def decorate(fn):
         dispatcher = compile_(fn)
         if hasattr(dispatcher, "enable_caching"):  # not a plain function (NUMBA_DISABLE_JIT)
             dispatcher._cache = _CheckedCache(dispatcher.py_func)  # what enable_caching sets, with the check
+            compile_sig = dispatcher.compile
+
+            def compile_forced(sig):
+                with _forced_width():
+                    return compile_sig(sig)
+
+            dispatcher.compile = compile_forced
         return dispatcher
 
     return decorate

@@ -719,7 +719,12 @@ def _loop(
 
         # 4. the pack delivers it; every flow is booked over the distance the
         # step travelled, so kinetic energy and work close step by step
-        pack = PACK_STEP(state, pp, dt, w, i_step, track_cells, hp)
+        # track_cells as a constant of each call, so that each compiled step has its cell loop free of
+        # the branch, which would keep LLVM from vectorising it (model/jit.py)
+        if track_cells:
+            pack = PACK_STEP(state, pp, dt, w, i_step, True, hp)
+        else:
+            pack = PACK_STEP(state, pp, dt, w, i_step, False, hp)
         e_pack, r_pack, soc_pack = pack.e_pack_v, pack.r_pack_ohm, pack.soc_pack
         power = pack.terminal_v * i_step
         acc.terminal_j += power * dt
