@@ -22,7 +22,7 @@ from typing import Any
 from model.schema import ConfigError, plain, read_yaml
 from pipelines.core.paths import TYRE_FIGURE, decision_files, extra_figure_path
 from pipelines.planning import batches
-from pipelines.planning.cache import PlanCache, conf_files
+from pipelines.planning.cache import PlanCache, composed_files, conf_files
 from pipelines.planning.handoff import Handoff, conf_digest
 from pipelines.schemas import settings as settings_files
 from pipelines.studies.reader import read_study
@@ -549,11 +549,7 @@ class Plan:
             self._point_cost_s[study] = handed["point_cost_s"]
         if study not in self._batches:
             s = self.studies[study]
-            try:
-                base = self._resolver.composed((f"scenario={s.scenario}",))
-            except Exception as exc:
-                self._fail(StudyError(f"{s.path}: composing scenario={s.scenario}: {str(exc).splitlines()[0]}"))
-            duration, every = float(base.sim.duration_s), float(base.sim.output_dt_s)
+            duration, every = self._scenario_timing(s)
             size = batches.batch_size(s, duration, every, self.settings)
             self._batches[study] = batches.group(s, size)
             self._point_cost_s[study] = batches.point_cost_s(duration, every, s.outputs, self.settings, s.scenario)
@@ -562,6 +558,25 @@ class Plan:
                 for b, ids in self._batches[study].items()
             }
         return self._batches[study]
+
+    def _scenario_timing(self, s: Study) -> tuple[float, float]:
+        """(sim.duration_s, sim.output_dt_s) of a study's scenario: what its batches are sized by. Kept in the
+        plan cache while the files the scenario composes are unchanged, so that a call that plans one study
+        does not compose the scenario of every other study only to name their batches."""
+        overrides = (f"scenario={s.scenario}",)
+
+        def compute() -> list[float]:
+            try:
+                base = self._resolver.composed(overrides)
+            except Exception as exc:
+                self._fail(StudyError(f"{s.path}: composing scenario={s.scenario}: {str(exc).splitlines()[0]}"))
+            return [float(base.sim.duration_s), float(base.sim.output_dt_s)]
+
+        if self.cache is None:
+            return tuple(compute())
+        composed = composed_files(self.conf_dir, overrides)
+        deps = conf_files(self.conf_dir) if composed is None else composed
+        return tuple(self.cache.memo("scenario-timing", s.scenario, deps, compute))
 
     def batch_priority(self, study: str, batch: str) -> int:
         """A batch job's Snakemake priority: its estimated CPU seconds (conf/sweep.yaml's cost of a point).
@@ -668,7 +683,6 @@ class Plan:
     def _inputs(self, s: Study, used: set[str], resolved: Iterable[Resolved]) -> list[str]:
         """The files a study's plan is made from: its file, conf/sweep.yaml, what its bases compose, its data files."""
         from model.io import data_path
-        from pipelines.planning.cache import composed_files
         from pipelines.studies.study import data_files
 
         files = [os.path.join(self.conf_dir, "study", f"{s.name}.yaml"), os.path.join(self.conf_dir, SWEEP_FILE)]

@@ -74,6 +74,34 @@ def test_a_reused_plan_equals_a_fresh_plan_and_composes_nothing(conf, folder, mo
     assert plan_of(cached_plan(conf, folder), "tiny") == fresh
 
 
+def test_the_batches_of_a_study_never_planned_are_named_again_without_composing(conf, folder, monkeypatch):
+    fresh = cached_plan(conf, folder).batches("other")  # only named (a call that plans another study)
+    assert not os.path.exists(os.path.join(folder, "plan", "other.pickle"))
+
+    def no_composing(*args, **kwargs):
+        raise AssertionError("naming a study's batches composed its scenario again")
+
+    monkeypatch.setattr(Resolver, "composed", no_composing)
+    assert cached_plan(conf, folder).batches("other") == fresh
+
+
+def test_a_scenario_file_changed_sizes_the_batches_from_a_new_compose(conf, folder, monkeypatch):
+    cached_plan(conf, folder).batches("other")
+    scenario = os.path.join(conf, "scenario", "reference.yaml")
+    with open(scenario, "a") as fh:
+        fh.write("\n# edited\n")
+    composed = []
+    compose = Resolver.composed
+
+    def recorded(self, overrides):
+        composed.append(overrides)
+        return compose(self, overrides)
+
+    monkeypatch.setattr(Resolver, "composed", recorded)
+    cached_plan(conf, folder).batches("other")
+    assert ("scenario=reference",) in composed
+
+
 def test_the_study_files_and_settings_read_back_equal_a_fresh_read(conf, folder):
     first, fresh = cached_plan(conf, folder), plan.Plan.load(conf)
     again = cached_plan(conf, folder)
