@@ -89,12 +89,16 @@ class Handoff:
         resources: dict[str, dict[str, int]],
         point_cost_s: float,
         configs: dict[str, Any] | None = None,
+        reused: bool = False,
     ) -> None:
         """Write the study's plan (main process only), and drop its plan files of other keys. configs: its
-        points' (``points``, ``point_digests``) and their bases' (``bases``), for the batch jobs (configs)."""
+        points' (``points``, ``point_digests``) and their bases' (``bases``), for the batch jobs (configs).
+        reused: the plan is the plan cache's, made from the same conf/ and code as this key says, so a plan
+        file of this key already holds it and is not written again (some 40 MB of JSON at 10^5 points; one
+        damaged since is as if absent, and its jobs plan the study themselves)."""
         from model.io import write_text
 
-        if not self.write:
+        if not self.write or (reused and os.path.exists(self.path(study))):
             return
         doc = {"study": study, "key": self.key, "batches": {b: list(ids) for b, ids in groups.items()}}
         doc.update(digests=digests, resources=resources, point_cost_s=point_cost_s, configs=configs or {})

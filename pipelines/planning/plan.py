@@ -634,6 +634,7 @@ class Plan:
                     self._resources[study],
                     self._point_cost_s[study],
                     {"bases": planned.bases, "points": planned.configs, "point_digests": planned.point_digests},
+                    reused=cached is not None,
                 )
             if self.code_digest is not None and (self.handoff is None or self.handoff.write):
                 recorded = {b: batches.read_recorded(batches.batch_path(study, b)) for b in groups}

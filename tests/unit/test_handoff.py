@@ -90,6 +90,34 @@ def test_a_new_plan_replaces_the_study_plan_files_of_other_keys(conf, tmp_path):
     assert os.listdir(folder) == [os.path.basename(again.handoff.path("tiny"))]
 
 
+def cached_main_plan(conf, folder, cache):
+    p = plan.Plan.load(conf, cache=plan.PlanCache(conf, cache, key="key"))
+    p.handoff = plan.Handoff(conf, CODE, write=True, folder=folder)
+    return p
+
+
+def test_a_plan_reused_from_the_cache_leaves_its_plan_file_as_written(conf, tmp_path):
+    folder, cache = str(tmp_path / "handoff"), str(tmp_path / "cache")
+    cached_main_plan(conf, folder, cache).planned("tiny")
+    path = cached_main_plan(conf, folder, cache).handoff.path("tiny")
+    os.utime(path, (1.0, 1.0))
+    cached_main_plan(conf, folder, cache).planned("tiny")
+    assert os.stat(path).st_mtime == 1.0  # not written again
+
+
+def test_a_plan_reused_from_the_cache_writes_its_plan_file_when_it_is_gone(conf, tmp_path):
+    folder, cache = str(tmp_path / "handoff"), str(tmp_path / "cache")
+    first = cached_main_plan(conf, folder, cache)
+    first.planned("tiny")
+    path = first.handoff.path("tiny")
+    with open(path) as fh:
+        written = fh.read()
+    os.remove(path)
+    cached_main_plan(conf, folder, cache).planned("tiny")
+    with open(path) as fh:
+        assert fh.read() == written
+
+
 # ---- the batch job runs the configs the plan file hands it
 
 SHORT = "scenario: reference\nbatch_size: 1\nfixed:\n  sim.duration_s: 5\naxes:\n  driveline.gear_ratio: 6, 9\n"
