@@ -30,7 +30,7 @@ from typing import Any
 
 FOLDER = os.path.join(".cache", "ebaja-plan")
 MAGIC = b"ebaja-plan-cache"
-VERSION = b"1"
+VERSION = b"2"  # 2: a plan's per-point part in a file of its own (plan.CACHE_POINTS)
 SUFFIX = ".pickle"
 # The key of the one entry that is not keyed by the planning code: the list of that code's files.
 SOURCES_KEY = b"planning-sources"

@@ -18,6 +18,7 @@ import contextlib
 import hashlib
 import json
 import os
+from collections.abc import Callable
 from typing import Any
 
 
@@ -88,11 +89,12 @@ class Handoff:
         digests: dict[str, str],
         resources: dict[str, dict[str, int]],
         point_cost_s: float,
-        configs: dict[str, Any] | None = None,
+        configs: Callable[[], dict[str, Any]] | None = None,
         reused: bool = False,
     ) -> None:
         """Write the study's plan (main process only), and drop its plan files of other keys. configs: its
-        points' (``points``, ``point_digests``) and their bases' (``bases``), for the batch jobs (configs).
+        points' (``points``, ``point_digests``) and their bases' (``bases``), for the batch jobs (configs), a
+        function that gives them: read only if the file is written.
         reused: the plan is the plan cache's, made from the same conf/ and code as this key says, so a plan
         file of this key already holds it and is not written again (some 40 MB of JSON at 10^5 points; one
         damaged since is as if absent, and its jobs plan the study themselves)."""
@@ -101,7 +103,8 @@ class Handoff:
         if not self.write or (reused and os.path.exists(self.path(study))):
             return
         doc = {"study": study, "key": self.key, "batches": {b: list(ids) for b, ids in groups.items()}}
-        doc.update(digests=digests, resources=resources, point_cost_s=point_cost_s, configs=configs or {})
+        handed = configs() if configs is not None else {}
+        doc.update(digests=digests, resources=resources, point_cost_s=point_cost_s, configs=handed)
         # compact: a 10,000-point study's configs; NaN and inf kept (a job's Python reads them back)
         write_text(json.dumps(doc, separators=(",", ":")), self.path(study))
         prefix = f"{study}."

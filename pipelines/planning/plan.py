@@ -15,7 +15,7 @@ import difflib
 import json
 import os
 import sys
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -537,8 +537,17 @@ class Plan:
             return None
         if study not in self._cached:
             found = self.cache.get(study)
-            self._cached[study] = found if found is not None and "configs" in found else None
+            self._cached[study] = found if found is not None and "digests" in found else None
         return self._cached[study]
+
+    def _kept_points(self, study: str) -> dict[str, Any]:
+        """The cached plan's per-point part (CACHE_POINTS: point digests and configs), read only when a call
+        needs it (a plan file to write); gone or damaged, the study is planned again."""
+        found = self.cache.get(study, CACHE_POINTS) if self.cache is not None else None
+        if found is None:
+            planned = self._plan(self.studies[study])
+            return {"point_digests": planned.point_digests, "configs": planned.configs}
+        return found
 
     def batches(self, study: str) -> dict[str, tuple[str, ...]]:
         """batch id -> point ids, for one study."""
@@ -613,14 +622,15 @@ class Plan:
             cached = self._cached_plan(study)
             if cached is not None:
                 groups = self.batches(study)
+                points = _Kept(lambda study=study: self._kept_points(study))
                 self._planned[study] = StudyPlan(
                     s,
                     groups,
-                    cached["point_digests"],
+                    _Kept(lambda: points["point_digests"]),
                     cached["digests"],
                     cached["bases"],
                     cached["columns"],
-                    cached["configs"],
+                    _Kept(lambda: points["configs"]),
                 )
             else:
                 self._planned[study] = self._plan(s)
@@ -633,7 +643,11 @@ class Plan:
                     digests,
                     self._resources[study],
                     self._point_cost_s[study],
-                    {"bases": planned.bases, "points": planned.configs, "point_digests": planned.point_digests},
+                    lambda: {
+                        "bases": planned.bases,
+                        "points": dict(planned.configs),
+                        "point_digests": dict(planned.point_digests),
+                    },
                     reused=cached is not None,
                 )
             if self.code_digest is not None and (self.handoff is None or self.handoff.write):
@@ -666,7 +680,9 @@ class Plan:
         except StudyError as exc:
             self._fail(exc)  # not kept: refused again if asked again
         if self.cache is not None:
-            self.cache.put(s.name, self._cache_entry(s.name, planned), self._inputs(s, used, resolved.values()))
+            inputs = self._inputs(s, used, resolved.values())
+            self.cache.put(s.name, {"point_digests": point_digests, "configs": configs}, inputs, CACHE_POINTS)
+            self.cache.put(s.name, self._cache_entry(s.name, planned), inputs)
         return planned
 
     def _cache_entry(self, study: str, planned: StudyPlan) -> dict[str, Any]:
@@ -674,11 +690,9 @@ class Plan:
             "batches": {b: list(ids) for b, ids in planned.batches.items()},
             "resources": self._resources[study],
             "point_cost_s": self._point_cost_s[study],
-            "point_digests": planned.point_digests,
             "digests": planned.digests,
             "bases": planned.bases,
             "columns": planned.columns,
-            "configs": planned.configs,
         }
 
     def _inputs(self, s: Study, used: set[str], resolved: Iterable[Resolved]) -> list[str]:
@@ -833,13 +847,38 @@ class Plan:
         return [n for n, s in pool.items() if s.design is not None and s.design.method is not None]
 
 
+CACHE_POINTS = "plan-points"  # the plan cache's kind for a plan's per-point part, kept apart from the rest
+
+
+class _Kept(Mapping):
+    """A mapping read when first used: the part of a cached plan that a call seldom needs and that is most
+    of its bytes (the configs of 10^5 points: a second of unpickling for a call that plans nothing)."""
+
+    def __init__(self, load: Callable[[], Mapping]):
+        self._load, self._value = load, None
+
+    def _mapping(self) -> Mapping:
+        if self._value is None:
+            self._value = self._load()
+        return self._value
+
+    def __getitem__(self, key):
+        return self._mapping()[key]
+
+    def __iter__(self):
+        return iter(self._mapping())
+
+    def __len__(self) -> int:
+        return len(self._mapping())
+
+
 @dataclass(frozen=True)
 class StudyPlan:
     study: Study
     batches: dict[str, tuple[str, ...]]  # batch id -> point ids
-    point_digests: dict[str, str]  # point id -> its config's digest
+    point_digests: Mapping[str, str]  # point id -> its config's digest
     digests: dict[str, str]  # batch id -> batch digest
     bases: dict[str, dict[str, Any]]  # base overrides -> its flattened config
     columns: tuple[str, ...]  # the summary's columns (Plan.summary_columns)
     # point id -> what its plan file hands its job: its base and the values it sets (Resolved.handed)
-    configs: dict[str, dict[str, Any]]
+    configs: Mapping[str, dict[str, Any]]

@@ -118,6 +118,34 @@ def test_a_plan_reused_from_the_cache_writes_its_plan_file_when_it_is_gone(conf,
         assert fh.read() == written
 
 
+def test_a_plan_reused_with_its_plan_file_in_place_reads_no_point_of_it(conf, tmp_path, monkeypatch):
+    folder, cache = str(tmp_path / "handoff"), str(tmp_path / "cache")
+    cached_main_plan(conf, folder, cache).planned("tiny")
+    read = []
+    get = plan.PlanCache.get
+
+    def recorded(self, study, kind="plan"):
+        read.append(kind)
+        return get(self, study, kind)
+
+    monkeypatch.setattr(plan.PlanCache, "get", recorded)
+    again = cached_main_plan(conf, folder, cache)
+    assert again.planned("tiny").digests and plan.CACHE_POINTS not in read
+
+
+def test_a_plan_whose_points_part_is_gone_is_planned_again_for_its_plan_file(conf, tmp_path):
+    folder, cache = str(tmp_path / "handoff"), str(tmp_path / "cache")
+    first = cached_main_plan(conf, folder, cache)
+    first.planned("tiny")
+    with open(first.handoff.path("tiny")) as fh:
+        written = fh.read()
+    os.remove(first.handoff.path("tiny"))
+    os.remove(os.path.join(cache, plan.CACHE_POINTS, "tiny.pickle"))
+    cached_main_plan(conf, folder, cache).planned("tiny")
+    with open(first.handoff.path("tiny")) as fh:
+        assert fh.read() == written
+
+
 # ---- the batch job runs the configs the plan file hands it
 
 SHORT = "scenario: reference\nbatch_size: 1\nfixed:\n  sim.duration_s: 5\naxes:\n  driveline.gear_ratio: 6, 9\n"
