@@ -88,8 +88,9 @@ def climbs(c: Config, grade_deg: float) -> bool:
     from .timeloop import run  # here: the time loop's module imports the analytics that import this one
 
     trial = dataclasses.replace(c, cycle=dataclasses.replace(c.cycle, grade_deg=float(grade_deg)))
-    raw = run(trial)
-    return bool(raw.signals["distance_m"][-1] >= c.scenario.event_distances_m[0])
+    length = c.scenario.event_distances_m[0]
+    raw = run(trial, stop_distance_m=length)  # no step past the top of the slope: the answer is known there
+    return bool(raw.signals["distance_m"][-1] >= length)
 
 
 def climbable_grade_deg(c: Config) -> float:

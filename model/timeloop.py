@@ -110,6 +110,7 @@ MODULE_SIGNALS = ("soc", "voltage_v", "current_a", "temperature_k")
 MODULE = np.dtype([(name, np.float64) for name in MODULE_SIGNALS])
 
 CUTOFF_NONE = 0
+STOP_DISTANCE = -10  # run(stop_distance_m=...): the distance reached; not a limit of battery.LIMIT_*
 
 
 @inline_kernel
@@ -218,9 +219,13 @@ def _motion(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, dl
 # "Near the peak": a slip past this share of the tyre's peak slip.
 _NEAR_PEAK = 0.5
 
-# Halvings of the search for the torque the drive's limit allows at the shaft speed a sub-step reaches:
+# Halvings of the search for the torque the drive's limit allows at the shaft speed a step reaches:
 # the motor's torque to 1e-10 of its peak.
 _LIMIT_HALVINGS = 34
+# The wheel sub-step's search for that torque (and traction control's) ends on a bracket as narrow as
+# _LIMIT_HALVINGS halvings leave, in at most this many evaluations: a bisection step follows any three
+# that did not halve the bracket, so it never takes more than four times the bisection's.
+_LIMIT_SEARCH_STEPS = 4 * _LIMIT_HALVINGS
 
 
 @inline_kernel
@@ -253,18 +258,20 @@ def _contact(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, dt, vp, d
 
 
 @kernel
-def _wheel_substep(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p):
+def _wheel_substep(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p, hint):
     """A wheel sub-step of h under a motor torque asked, within the drive's limits at the speed it reaches.
 
     The generating limit is read at the start; a motoring torque that would
     take the shaft past the speed at which its limit (Eq. 7 and the speed
-    limiter's taper) allows that torque is brought down, by bisection, to the
-    largest the limit allows at the speed it then reaches: the limiter holds
+    limiter's taper) allows that torque is brought down, by a bracketed search
+    (_margin), to the largest the limit allows at the speed it then reaches: the limiter holds
     its speed without overshoot, and the power P_max / omega is never
     exceeded at the step's end speed. Traction control brings it down the same
     way to the largest that leaves the slip at the tyre's peak. Returns the
     contact (_contact), the wheel speed the torque asked would have reached,
-    and whether traction control held the slip.
+    and whether traction control held the slip. hint, the torque the sub-step
+    before was brought down to (or nothing, -1), is where the search looks first:
+    held at the tyre's peak or the limiter, it barely moves from one sub-step to the next.
     """
     gear = dl.gear_ratio
     omega = wheel * gear
@@ -274,27 +281,67 @@ def _wheel_substep(torque, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, 
     gripping = (
         dp.traction_control and t > 0.0 and tyre.slip_ratio(free * vp.wheel_radius_m, r[1], tyre_p) > tyre_p.slip_peak
     )
-    if t > 0.0 and not _allowed(t, r[1], r[3], vp, dl, mp, dp, tyre_p):
-        lo = 0.0
-        hi = t
-        for _ in range(_LIMIT_HALVINGS):
+    if t <= 0.0:
+        return r, free, gripping
+    # the slip is weighed in torque, the torque asked per peak slip; 0: no slip to hold (a tyre whose
+    # force rises with the slip all the way has no peak)
+    scale = t / tyre_p.slip_peak if dp.traction_control and tyre_p.slip_peak < math.inf else 0.0
+    m_hi = _margin(t, r[1], r[3], scale, vp, dl, mp, dp, tyre_p)
+    if m_hi >= 0.0:
+        return r, free, gripping
+    # The largest torque in [0, t] with a margin >= 0, by the Illinois variant of regula falsi on the
+    # margin, bracketed as a bisection is and ending on the same width, in 3 to 12 evaluations instead
+    # of the bisection's 35; the torque kept is the bracket's allowed end.
+    lo = 0.0
+    hi = t
+    r = _contact(lo, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
+    m_lo = _margin(lo, r[1], r[3], scale, vp, dl, mp, dp, tyre_p)
+    if m_lo < 0.0:  # not even no torque is allowed: none is applied
+        return r, free, gripping
+    width_end = math.ldexp(t, -_LIMIT_HALVINGS)
+    side = 0
+    halve = False
+    widths = (t, t, t)  # the bracket's width before each of the last three steps
+    for _ in range(_LIMIT_SEARCH_STEPS):
+        width = hi - lo
+        if width <= width_end:
+            break
+        if hint > 0.0:
+            mid = hint
+            hint = -1.0
+        elif halve:
             mid = 0.5 * (lo + hi)
-            r_mid = _contact(mid, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
-            if _allowed(mid, r_mid[1], r_mid[3], vp, dl, mp, dp, tyre_p):
-                lo = mid
-            else:
-                hi = mid
-        r = _contact(lo, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
+        else:
+            mid = hi - m_hi * width / (m_hi - m_lo)
+        # a point found next to the root closes the bracket with the next, not with a crawl of the far end
+        mid = min(max(mid, lo + 0.5 * width_end), hi - 0.5 * width_end)
+        r_mid = _contact(mid, demand, v, wheel, f_aero, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p)
+        m_mid = _margin(mid, r_mid[1], r_mid[3], scale, vp, dl, mp, dp, tyre_p)
+        if m_mid >= 0.0:
+            lo, m_lo, r = mid, m_mid, r_mid
+            if side == -1:
+                m_hi *= 0.5  # the end that stays put a second time counts half
+            side = -1
+        else:
+            hi, m_hi = mid, m_mid
+            if side == 1:
+                m_lo *= 0.5
+            side = 1
+        halve = hi - lo > 0.5 * widths[0]  # three steps that did not halve it: the next one does
+        widths = (widths[1], widths[2], width)
     return r, free, gripping
 
 
 @inline_kernel
-def _allowed(torque, speed, wheel, vp, dl, mp, dp, tyre_p):
-    """Whether a motoring torque is within the drive's limit at the shaft speed it reached, and, with
-    traction control, leaves the driven tyres' slip at most at their peak."""
-    if motor.torque_limit_motoring(wheel * dl.gear_ratio, mp) < torque:
-        return False
-    return not dp.traction_control or tyre.slip_ratio(wheel * vp.wheel_radius_m, speed, tyre_p) <= tyre_p.slip_peak
+def _margin(torque, speed, wheel, scale, vp, dl, mp, dp, tyre_p):
+    """How far a motoring torque is within the drive's limit at the shaft speed it reached (N m) and, with
+    traction control (scale > 0), the driven tyres' slip within their peak, weighed by scale (N m per unit
+    of slip): the lesser of the two, >= 0 where the torque is allowed."""
+    margin = motor.torque_limit_motoring(wheel * dl.gear_ratio, mp) - torque
+    if scale > 0.0:
+        slip = tyre.slip_ratio(wheel * vp.wheel_radius_m, speed, tyre_p)
+        margin = min(margin, scale * (tyre_p.slip_peak - slip))
+    return margin
 
 
 @kernel
@@ -337,6 +384,7 @@ def _wheel_motion(t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_rol
         f_a = 0.0
         free = 0.0
         gripping = False
+        hint = -1.0
         w_peak = ws * gear
         p_peak = 0.0
         dc_peak = -math.inf
@@ -344,8 +392,9 @@ def _wheel_motion(t_cmd, t_lag, cap_lo, cap_hi, demand, v, wheel, f_grade, f_rol
             f_a = vehicle.aero_force(vs, vp)
             t_ask = min(max(t_cmd + (tl - t_cmd) * lag_mean, cap_lo), cap_hi)
             (f_x, v1, ds, w1, wheel_angle, t, f_b), free, gripping = _wheel_substep(
-                t_ask, demand, vs, ws, f_a, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p
+                t_ask, demand, vs, ws, f_a, f_grade, f_roll, grade, h, vp, dl, mp, dp, tyre_p, hint
             )
+            hint = t if t < t_ask else -1.0  # brought down: the next sub-step's search starts there
             shaft_angle = wheel_angle * gear
             omega1 = w1 * gear
             tl = t_cmd + (tl - t_cmd) * lag
@@ -486,6 +535,7 @@ def _loop(
     n_steps,
     every,
     cutoff_stop,
+    stop_distance,
     vp,
     dl,
     mp,
@@ -501,7 +551,8 @@ def _loop(
     groups,
     acc,
 ):
-    """Run up to n_steps; return (steps done, rows written, cut-off reason).
+    """Run up to n_steps, or until the distance reaches stop_distance; return (steps done, rows written,
+    cut-off reason, the driven wheels' speed).
 
     `acc` (an ACCUMULATOR record) books the energy flows. Each step writes
     what it applied and where it left the vehicle into `now`, the next row of
@@ -566,6 +617,9 @@ def _loop(
             row += 1
         if reason != CUTOFF_NONE or n == n_steps:
             break
+        if dist >= stop_distance:
+            reason = STOP_DISTANCE  # as a cut-off: the row of the step that got there is kept, then the run ends
+            continue
         if due:
             now = sig[row]
         f_aero = vehicle.aero_force(v, vp)
@@ -827,7 +881,11 @@ class RawRun:
     lap: lap_profile.LapProfile | None = None  # the track's speed profile the drive came from (cycle.source track)
 
 
-_CUTOFF_NAMES = {battery.LIMIT_VOLTAGE: "cell_voltage_min", battery.LIMIT_SOC: "cell_soc_min"}
+_CUTOFF_NAMES = {
+    battery.LIMIT_VOLTAGE: "cell_voltage_min",
+    battery.LIMIT_SOC: "cell_soc_min",
+    STOP_DISTANCE: "stop_distance",
+}
 
 
 def played_steps(c: Config, cycle_duration_s: float) -> int:
@@ -851,8 +909,13 @@ def played_steps(c: Config, cycle_duration_s: float) -> int:
     return max(min(n_steps, once), every)
 
 
-def run(cfg: Any) -> RawRun:
-    """Validate a config and run the loop; see :func:`model.simulate` for the full result."""
+def run(cfg: Any, stop_distance_m: float = math.inf) -> RawRun:
+    """Validate a config and run the loop; see :func:`model.simulate` for the full result.
+
+    stop_distance_m ends the run at the first step whose distance reaches it (its cutoff is then
+    "stop_distance"): the vehicle never rolls back, so a run that gets there ends there or further, and
+    a question of whether it does (events.climbs) needs no more steps than that.
+    """
     c = to_config(cfg)
     dt = c.sim.dt_s
     every = int(round(c.sim.output_dt_s / dt))
@@ -897,6 +960,7 @@ def run(cfg: Any) -> RawRun:
         n_steps,
         every,
         c.battery.cutoff_action == "stop",
+        float(stop_distance_m),
         vp,
         dl,
         mp,

@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -168,3 +169,25 @@ def test_an_objective_that_is_not_a_numeric_figure_is_refused_naming_it(key, exp
 
     with pytest.raises(model.ConfigError, match=f"objective.key='{key}'.*{expected}"):
         objective_value({"energy_kwh": 0.12, "cutoff": ""}, key, "minimize")
+
+
+def test_a_run_stopped_at_a_distance_is_the_full_run_up_to_the_first_step_that_reaches_it():
+    from model.timeloop import run
+
+    c = config("scenario=hill_climb", "surface=dry_dirt", "driver.traction_control=true")
+    full, stopped = run(c), run(c, stop_distance_m=30.0)
+    d = stopped.signals["distance_m"]
+    assert stopped.cutoff == "stop_distance" and d[-1] >= 30.0 > d[-2]
+    for name, values in stopped.signals.items():
+        np.testing.assert_array_equal(values, full.signals[name][: values.size], err_msg=name)
+
+
+@pytest.mark.parametrize("grade", [0.0, 14.0, 20.0, 40.0])
+def test_climbs_answers_as_the_whole_run_up_the_slope_does(grade):
+    from model.timeloop import run
+
+    c = config("scenario=hill_climb", "surface=loose_gravel", "driver.traction_control=true")
+    trial = config(
+        "scenario=hill_climb", "surface=loose_gravel", "driver.traction_control=true", f"cycle.grade_deg={grade}"
+    )
+    assert events.climbs(c, grade) == (run(trial).signals["distance_m"][-1] >= c.scenario.event_distances_m[0])
