@@ -30,7 +30,7 @@ scenario_point_s:
   to_cutoff: 6.5              # battery_config: 6.47 s (estimate from its 48 h cap: 10.4 s)
   balancing_rest: 2.2         # 2.19 s (estimate: 5.2 s)
   balancing_to_cutoff: 2.4    # 2.43 s (estimate: 6.0 s)
-  hill_climb: 2.1             # gear_hill_climb_tc: 2.09 s, gear_hill_climb: 0.64 s (estimate from 30 s: 0.02 s)
+  hill_climb: 0.8             # gear_hill_climb_tc: 0.8 s, gear_hill_climb: 0.2 s (estimate from 30 s: 0.02 s)
 # What each job asks a cluster for (the rules' resources; profiles/slurm/, README "Run on a cluster"),
 # from jobs measured on this 2-core machine, loaded, by benchmarks/job_sizes.py on its single-node SLURM
 # (scripts/slurm_single_node.sh): a job's memory is its whole process tree, as a site's cgroup counts it:
