@@ -18,6 +18,7 @@ than a vehicle turns (``cycle.track.turn_radius_min_m``).
 from __future__ import annotations
 
 import csv
+import hashlib
 import math
 import os
 from dataclasses import dataclass
@@ -242,8 +243,43 @@ def _spline(p: _Points, t: TrackConfig):
     return fits, lap
 
 
+# The courses loaded in this process, by their config and their file's state: a batch runs one course for
+# many vehicles, and its smoothing spline is most of a track run's set-up (0.5 s of CPU for the Baja course).
+_LOADED: dict[tuple, Track] = {}
+_LOADED_MAX = 8
+
+
 def load(t: TrackConfig) -> Track:
-    """The course of cycle.track, checked, smoothed and resampled by distance."""
+    """The course of cycle.track, checked, smoothed and resampled by distance (its arrays read-only: the
+    same course is handed to every run of this process that drives it, while its config and file stay
+    as they were)."""
+    key = (repr(t), _file_state(t))
+    course = _LOADED.get(key)
+    if course is None:
+        course = _load(t)
+        for values in (course.distance_m, course.x_m, course.y_m, course.z_m, course.curvature_per_m):
+            values.flags.writeable = False
+        course.grade_rad.flags.writeable = False
+        if len(_LOADED) >= _LOADED_MAX:
+            _LOADED.pop(next(iter(_LOADED)))
+        _LOADED[key] = course
+    return course
+
+
+def _file_state(t: TrackConfig) -> tuple | None:
+    """What says a layout file changed: its path and the digest of its bytes (None: no file to read). Its
+    bytes, not its modification time: a file written twice within the clock's tick keeps its time."""
+    if t.layout != "csv" or t.path is None:
+        return None
+    path = data_path(t.path)
+    try:
+        with open(path, "rb") as fh:
+            return (path, hashlib.sha256(fh.read()).hexdigest())
+    except OSError:
+        return (path,)  # missing or unreadable: _load says so
+
+
+def _load(t: TrackConfig) -> Track:
     raw = _from_csv(t) if t.layout == "csv" else _from_segments(t)
     p = _check_points(raw, t)
     fits, u_end = _spline(p, t)

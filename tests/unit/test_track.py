@@ -145,3 +145,17 @@ def test_a_lap_on_a_cycle_that_is_not_a_track_is_refused_before_any_run():
 def test_a_track_cycle_with_its_own_grade_is_refused():
     with pytest.raises(ConfigError, match=r"the track's elevation gives the grade"):
         model.to_config(model.compose(["scenario=lap", "cycle.grade_deg=3"]))
+
+
+def test_a_course_is_loaded_once_per_process_and_handed_out_read_only():
+    first, again = load(), load()
+    assert again is first
+    with pytest.raises(ValueError):
+        first.grade_rad[0] = 0.1
+
+
+def test_a_layout_file_written_again_is_loaded_again(tmp_path):
+    path = circle(tmp_path / "c.csv", radius=20.0)
+    before = from_csv(path)
+    circle(path, radius=25.0)
+    assert from_csv(path).length_m == pytest.approx(2 * math.pi * 25.0, rel=1e-4) != before.length_m
