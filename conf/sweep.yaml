@@ -25,8 +25,8 @@ timeseries_cost_per_row_s: 2.0e-6  # building and writing a timeseries row (outp
 # where the reference's point measured 0.069 s):
 scenario_point_s:
   endurance_lap_4h: 1.4       # gear_endurance: 1.36 s, gear_endurance_tc: 1.42 s (estimate from 4 h: 0.88 s)
-  endurance_track_4h: 1.8     # track_gear_endurance: 1.89 s, track_pace_endurance: 1.71 s
-  lap: 0.8                    # track_gear_lap: 0.80 s (estimate from its 3600 s cap: 0.24 s)
+  endurance_track_4h: 1.1     # track_gear_endurance: 1.1 s, track_pace_endurance: 1.1 s
+  lap: 0.5                    # track_gear_lap: 0.5 s (estimate from its 3600 s cap: 0.24 s)
   to_cutoff: 6.5              # battery_config: 6.47 s (estimate from its 48 h cap: 10.4 s)
   balancing_rest: 2.2         # 2.19 s (estimate: 5.2 s)
   balancing_to_cutoff: 2.4    # 2.43 s (estimate: 6.0 s)
