@@ -39,7 +39,8 @@ def main() -> None:
         "| CPU s |"
     )
     print("|---|---|---|---|---|---|---|")
-    events.climbs(model.to_config(model.compose(["scenario=hill_climb"])), 5.0)  # compile or load the loop
+    warm = model.to_config(model.compose(["scenario=hill_climb", "motor=pmsm_8p4kw_map"]))
+    events.climbs(warm, 5.0)  # the loop compiled or loaded from the cache for this motor first
     total = 0.0
     for ov in CASES:
         for tc in ("false", "true"):
