@@ -1,7 +1,7 @@
 """Rule simulate_batch: run every point of one batch (pipelines/planning/batches.py) in one process.
 
 The points' configs are the planner's: the main Snakemake process composed and validated every point and
-wrote them to the study's plan file (pipelines/planning/handoff.py), so the job rebuilds each from there
+wrote them to the batch's plan file (pipelines/planning/handoff.py), so the job rebuilds each from there
 (model.configure.from_plan) and runs it without composing or validating it again. Only a job without that
 file (another conf/ since the plan, a call outside Snakemake) resolves its points itself, and checks them
 against the batch's digest. Imports, numba's compiled loop and the provenance are paid once per batch; each

@@ -7,9 +7,11 @@ process writes what it planned of each study (pipelines/planning/plan.py: its ba
 code, and a job's process reads it instead. A job whose conf/ no longer gives the same key finds no file:
 it plans the study itself.
 
-The file also holds every point's config as the planner validated it (its base's fields, flattened, and the
-values the point sets on it), so a batch job runs those (:meth:`Handoff.configs`, model.configure.from_plan)
-instead of composing and validating its points again.
+Beside it, a file per batch (``<study>.<key>.batch-<batch>.json``) holds each of its points' config as the
+planner validated it (the values the point sets on its base; the bases, flattened, are in the study's file),
+so a batch job runs those (:meth:`Handoff.configs`, model.configure.from_plan) instead of composing and
+validating its points again, and reads its own points only: at 10^5 points a study's configs are some 40 MB
+of JSON, a batch's some 160 KB.
 """
 
 from __future__ import annotations
@@ -51,6 +53,9 @@ class Handoff:
     def path(self, study: str) -> str:
         return os.path.join(self.folder, f"{study}.{self.key}.json")
 
+    def batch_path(self, study: str, batch: str) -> str:
+        return os.path.join(self.folder, f"{study}.{self.key}.batch-{batch}.json")
+
     def read(self, study: str) -> dict[str, Any] | None:
         if self.write:
             return None
@@ -71,16 +76,35 @@ class Handoff:
         return doc
 
     def configs(self, study: str, batch: str, points: list[str], digest: str) -> dict[str, Any] | None:
-        """What the plan file hands a batch job: ``points`` (id -> its config's base and values, as
+        """What the plan files hand a batch job: ``points`` (id -> its config's base and values, as
         model.configure.from_plan takes them), ``point_digests``, ``bases`` (flattened) and ``batches`` (the
-        study's, id -> point ids); None unless the file plans this batch with these points and this digest."""
+        study's, id -> point ids); None unless the study's file plans this batch with these points and this
+        digest and the batch's file holds them."""
         doc = self.read(study)
         if doc is None or doc["digests"].get(batch) != digest or doc["batches"].get(batch) != list(points):
             return None
-        configs = doc["configs"]
-        if not all(p in configs.get("points", {}) and p in configs.get("point_digests", {}) for p in points):
+        try:
+            with open(self.batch_path(study, batch)) as fh:
+                part = json.load(fh)
+        except (OSError, ValueError):
             return None
-        return {**configs, "batches": doc["batches"]}
+        if not isinstance(part, dict) or (part.get("study"), part.get("key"), part.get("batch")) != (
+            study,
+            self.key,
+            batch,
+        ):
+            return None
+        handed, digests = part.get("points"), part.get("point_digests")
+        if not isinstance(handed, dict) or not isinstance(digests, dict):
+            return None
+        if not all(p in handed and p in digests for p in points):
+            return None
+        return {
+            "bases": doc["configs"].get("bases", {}),
+            "points": handed,
+            "point_digests": digests,
+            "batches": doc["batches"],
+        }
 
     def save(
         self,
@@ -92,23 +116,36 @@ class Handoff:
         configs: Callable[[], dict[str, Any]] | None = None,
         reused: bool = False,
     ) -> None:
-        """Write the study's plan (main process only), and drop its plan files of other keys. configs: its
-        points' (``points``, ``point_digests``) and their bases' (``bases``), for the batch jobs (configs), a
-        function that gives them: read only if the file is written.
-        reused: the plan is the plan cache's, made from the same conf/ and code as this key says, so a plan
-        file of this key already holds it and is not written again (some 40 MB of JSON at 10^5 points; one
-        damaged since is as if absent, and its jobs plan the study themselves)."""
+        """Write the study's plan and its batches' files (main process only), and drop its plan files of
+        other keys. configs: its points' (``points``, ``point_digests``) and their bases' (``bases``), for the
+        batch jobs (configs), a function that gives them: read only if the files are written.
+        reused: the plan is the plan cache's, made from the same conf/ and code as this key says, so plan
+        files of this key already hold it and are not written again (some 40 MB of JSON at 10^5 points; one
+        damaged or gone since is as if absent, and its jobs plan the study themselves)."""
         from model.io import write_text
 
         if not self.write or (reused and os.path.exists(self.path(study))):
             return
-        doc = {"study": study, "key": self.key, "batches": {b: list(ids) for b, ids in groups.items()}}
         handed = configs() if configs is not None else {}
-        doc.update(digests=digests, resources=resources, point_cost_s=point_cost_s, configs=handed)
-        # compact: a 10,000-point study's configs; NaN and inf kept (a job's Python reads them back)
+        points, point_digests = handed.get("points", {}), handed.get("point_digests", {})
+        # compact; NaN and inf kept (a job's Python reads them back). The batches' files first: a study's
+        # file is only ever beside the batch files it names.
+        for batch, ids in groups.items():
+            part = {
+                "study": study,
+                "key": self.key,
+                "batch": batch,
+                "points": {p: points[p] for p in ids if p in points},
+                "point_digests": {p: point_digests[p] for p in ids if p in point_digests},
+            }
+            write_text(json.dumps(part, separators=(",", ":")), self.batch_path(study, batch))
+        doc = {"study": study, "key": self.key, "batches": {b: list(ids) for b, ids in groups.items()}}
+        doc.update(
+            digests=digests, resources=resources, point_cost_s=point_cost_s, configs={"bases": handed.get("bases", {})}
+        )
         write_text(json.dumps(doc, separators=(",", ":")), self.path(study))
-        prefix = f"{study}."
+        ours = f"{study}.{self.key}."
         for name in os.listdir(self.folder):
-            if name.startswith(prefix) and name.endswith(".json") and name != os.path.basename(self.path(study)):
+            if name.startswith(f"{study}.") and name.endswith(".json") and not name.startswith(ours):
                 with contextlib.suppress(OSError):  # another run's, already gone
                     os.remove(os.path.join(self.folder, name))

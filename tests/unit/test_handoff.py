@@ -29,6 +29,12 @@ def main_plan(conf, folder):
     return p
 
 
+def plan_files(p, study):
+    """The plan files a main process writes for a study: the study's and one per batch."""
+    names = [p.handoff.path(study)] + [p.handoff.batch_path(study, b) for b in p.batches(study)]
+    return sorted(os.path.basename(n) for n in names)
+
+
 def job_plan(conf, folder):
     p = plan.Plan.load(conf, validate=False)
     p.handoff = plan.Handoff(conf, CODE, write=False, folder=folder)
@@ -39,7 +45,7 @@ def test_a_job_reads_the_main_process_plan_and_composes_no_point(conf, tmp_path,
     folder = str(tmp_path / "handoff")
     main = main_plan(conf, folder)
     digests = {b: main.batch_digest("tiny", b) for b in main.batches("tiny")}
-    assert len(digests) == 3 and os.listdir(folder) == [os.path.basename(main.handoff.path("tiny"))]
+    assert len(digests) == 3 and sorted(os.listdir(folder)) == plan_files(main, "tiny")
 
     def no_composing(*args, **kwargs):
         raise AssertionError("a job with the plan handed to it composed a point")
@@ -87,7 +93,40 @@ def test_a_new_plan_replaces_the_study_plan_files_of_other_keys(conf, tmp_path):
         fh.write("# a comment changes the key\n")
     again = main_plan(conf, folder)
     again.planned("tiny")
-    assert os.listdir(folder) == [os.path.basename(again.handoff.path("tiny"))]
+    assert sorted(os.listdir(folder)) == plan_files(again, "tiny")
+
+
+def test_a_batch_job_is_handed_its_own_points_from_its_batchs_file_and_the_study_file_holds_none(conf, tmp_path):
+    import json
+
+    folder = str(tmp_path / "handoff")
+    main = main_plan(conf, folder)
+    main.planned("tiny")
+    groups = {b: list(ids) for b, ids in main.batches("tiny").items()}
+    with open(main.handoff.path("tiny")) as fh:
+        assert set(json.load(fh)["configs"]) == {"bases"}
+    job = job_plan(conf, folder)
+    for batch, points in groups.items():
+        handed = job.handoff.configs("tiny", batch, points, main.batch_digest("tiny", batch))
+        assert sorted(handed["points"]) == sorted(points) == sorted(handed["point_digests"])
+
+
+@pytest.mark.parametrize("damage", ["gone", "cut", "another batch's"])
+def test_a_batch_whose_file_is_gone_or_damaged_is_handed_nothing(conf, tmp_path, damage):
+    folder = str(tmp_path / "handoff")
+    main = main_plan(conf, folder)
+    main.planned("tiny")
+    first, second = list(main.batches("tiny"))[:2]
+    path = main.handoff.batch_path("tiny", first)
+    if damage == "gone":
+        os.remove(path)
+    elif damage == "cut":
+        with open(path, "r+") as fh:
+            fh.truncate(10)
+    else:
+        shutil.copyfile(main.handoff.batch_path("tiny", second), path)
+    points = list(main.batches("tiny")[first])
+    assert job_plan(conf, folder).handoff.configs("tiny", first, points, main.batch_digest("tiny", first)) is None
 
 
 def cached_main_plan(conf, folder, cache):
