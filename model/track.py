@@ -18,6 +18,7 @@ than a vehicle turns (``cycle.track.turn_radius_min_m``).
 from __future__ import annotations
 
 import csv
+import dataclasses
 import hashlib
 import math
 import os
@@ -257,9 +258,9 @@ def load(t: TrackConfig) -> Track:
     course = _LOADED.get(key)
     if course is None:
         course = _load(t)
-        for values in (course.distance_m, course.x_m, course.y_m, course.z_m, course.curvature_per_m):
-            values.flags.writeable = False
-        course.grade_rad.flags.writeable = False
+        for f in dataclasses.fields(course):
+            if isinstance(values := getattr(course, f.name), np.ndarray):
+                values.flags.writeable = False
         if len(_LOADED) >= _LOADED_MAX:
             _LOADED.pop(next(iter(_LOADED)))
         _LOADED[key] = course

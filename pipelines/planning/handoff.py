@@ -88,16 +88,15 @@ class Handoff:
                 part = json.load(fh)
         except (OSError, ValueError):
             return None
-        if not isinstance(part, dict) or (part.get("study"), part.get("key"), part.get("batch")) != (
-            study,
-            self.key,
-            batch,
-        ):
+        owner = (part.get("study"), part.get("key"), part.get("batch")) if isinstance(part, dict) else None
+        if owner != (study, self.key, batch):
             return None
         handed, digests = part.get("points"), part.get("point_digests")
-        if not isinstance(handed, dict) or not isinstance(digests, dict):
-            return None
-        if not all(p in handed and p in digests for p in points):
+        if (
+            not isinstance(handed, dict)
+            or not isinstance(digests, dict)
+            or not all(p in handed and p in digests for p in points)
+        ):
             return None
         return {
             "bases": doc["configs"].get("bases", {}),
