@@ -370,10 +370,32 @@ def read_yaml(
             return super().compose_node(parent, index)
 
     text = read_text(path, shown)
+    key = (text, aliases)
+    if key in _PARSED:
+        return copy.deepcopy(_PARSED[key])
     try:
-        return yaml.load(text, Loader=UniqueKeys if aliases else NoAliases)
+        data = yaml.load(text, Loader=UniqueKeys if aliases else NoAliases)
     except yaml.YAMLError as exc:
         raise ConfigError(f"{shown}: not valid YAML ({exc})") from None
+    _remember(_PARSED, key, data)
+    return copy.deepcopy(data)
+
+
+# What a file's text parses to, and what a file's data checks to, kept per process: the planner and the tests read
+# the same few dozen files of conf/ many times over (every study reads conf/sweep.yaml; every test's copy of conf/
+# is the same text but for one edit), and OmegaConf's check is most of a file's time. Keyed by the text or the data
+# itself, never by path or time, so an edited file is read afresh; only successes are kept, so an error is raised
+# every time; callers get copies, so none can change what the next one gets.
+_PARSED: dict[tuple, Any] = {}
+_TYPED: dict[tuple, Any] = {}
+_PASSED: dict[tuple, bool] = {}  # the partial files that checked (check_partial)
+_KEPT_MAX = 1024  # entries of each: the paper's conf/ is about 200 files; a bound for a process that reads thousands
+
+
+def _remember(kept: dict[tuple, Any], key: tuple, value: Any) -> None:
+    if len(kept) >= _KEPT_MAX:
+        kept.clear()
+    kept[key] = value
 
 
 def _value_at(doc: Any, key: str) -> Any:
@@ -457,6 +479,9 @@ def typed(doc: Any, schema: type, shown: str) -> Any:
             f"{shown}: {type(doc).__name__} {doc!r}: expected a mapping with keys "
             f"{[f.name for f in dataclasses.fields(schema)]}"
         )
+    key = (schema, shown, repr(doc))
+    if key in _TYPED:
+        return copy.deepcopy(_TYPED[key])
     refuse_unknown_keys(doc, schema, f"{shown}: ")
     try:
         obj = OmegaConf.to_object(OmegaConf.merge(structured(schema), doc))
@@ -475,7 +500,8 @@ def typed(doc: Any, schema: type, shown: str) -> Any:
         check(obj)
     except ConfigError as exc:
         raise ConfigError(f"{shown}: {exc}") from None
-    return obj
+    _remember(_TYPED, key, obj)
+    return copy.deepcopy(obj)
 
 
 def _structured(doc: dict, schema: type) -> Any:
@@ -519,6 +545,9 @@ def check_partial(doc: Any, schema: type, shown: str) -> None:
             f"{shown}: {type(doc).__name__} {doc!r}: expected a mapping with keys "
             f"{[f.name for f in dataclasses.fields(schema)]}"
         )
+    key = (schema, shown, repr(doc))
+    if key in _PASSED:
+        return
     refuse_unknown_keys(doc, schema, f"{shown}: ")
     try:
         OmegaConf.merge(_structured(doc, schema), doc)
@@ -546,6 +575,7 @@ def check_partial(doc: Any, schema: type, shown: str) -> None:
         walk(doc, schema, "")
     except ConfigError as exc:
         raise ConfigError(f"{shown}: {exc}") from None
+    _remember(_PASSED, key, True)
 
 
 def load_yaml(path: str, schema: type, shown: str | None = None, **read: Any) -> Any:
