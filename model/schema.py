@@ -125,9 +125,15 @@ def check(obj: Any, prefix: str = "") -> None:
             continue
         check_bounds(value, key, f.metadata)
         items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, list) else ()
+        # a mapping's numbers (a name -> a value) each within the field's numeric bounds
+        numeric = (
+            {b: f.metadata[b] for b in ("gt", "ge", "lt", "le") if b in f.metadata} if isinstance(value, dict) else {}
+        )
         for k, item in items:
             if dataclasses.is_dataclass(item):
                 check(item, f"{key}.{k}.")
+            elif numeric:
+                check_bounds(item, f"{key}.{k}", {**numeric, "why": f.metadata.get("why")})
 
 
 # --------------------------------------------------------------------------

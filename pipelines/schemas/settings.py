@@ -222,7 +222,7 @@ class SweepSettings:
     cost_per_simulated_s: float = required("a point's CPU time per simulated second", gt=0)
     timeseries_cost_per_row_s: float = required("CPU time per written timeseries row (s)", gt=0)
     scenario_point_s: dict[str, float] = schema_field(
-        {}, "a scenario's measured CPU time per point (s), replacing the estimate from its duration"
+        {}, "a scenario's measured CPU time per point (s), replacing the estimate from its duration", gt=0
     )
     jobs: JobSettings = required("what each job asks a cluster for (profiles/slurm/)")
 

@@ -194,6 +194,12 @@ def test_a_typo_in_a_pipeline_file_is_refused_at_parse_time(conf_copy, name, old
             "repro.yaml: max_listed='many': Value 'many' of type 'str' could not be converted to Integer",
         ),
         ("sweep.yaml", "max_points: 2000", "max_points: -1", "sweep.yaml: max_points=-1: expected a value > 0"),
+        (
+            "sweep.yaml",
+            "  hill_climb: 0.8 ",
+            "  hill_climb: -0.8 ",
+            "sweep.yaml: scenario_point_s.hill_climb=-0.8: expected a value > 0",
+        ),
     ],
 )
 def test_a_wrong_value_in_a_pipeline_file_is_refused_at_parse_time(conf_copy, name, old, new, expected):
