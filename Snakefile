@@ -49,6 +49,7 @@ if not USE_CONDA and (not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os
 
 from model.io import remove_stale_temporaries  # noqa: E402
 from model.schema import ConfigError  # noqa: E402
+from pipelines.core.numerics import pin_numpy_simd  # noqa: E402
 from pipelines.core.paths import conf_dir  # noqa: E402
 from pipelines.planning.batches import batch_path  # noqa: E402
 from pipelines.planning.cache import PlanCache  # noqa: E402
@@ -85,6 +86,12 @@ except StudyError as exc:
 except ConfigError as exc:
     sys.exit(f"Config error: {exc}")
 PLAN.on_error = lambda exc: sys.exit(f"Study error: {exc}")
+# Every job's numpy without the SIMD targets of conf/repro.yaml (numpy_disabled_simd): the same kernels,
+# so the same fits, on every x86-64 CPU (pipelines/core/numerics.py). The jobs inherit this environment.
+try:
+    pin_numpy_simd(PLAN.numpy_disabled_simd, shown=os.path.join(CONF, "repro.yaml"))
+except ConfigError as exc:
+    sys.exit(f"Config error: {exc}")
 # A truncated output would be up to date for Snakemake and fail every run downstream: removed here,
 # before the DAG is built. Snakemake does not rebuild a missing file whose consumers are up to date, so
 # the removed ones, and what the report is built from that is missing (a study cleaned, a summary

@@ -24,3 +24,9 @@ max_listed: 8             # moved cells or series listed per file (the count is 
 # in report/user_studies.md, and the check lists its files as not in the baseline without
 # failing. Change on purpose: python -m pipelines.repro accept --add <study> (or --remove).
 baseline_studies: [reference, gear_ratio, vehicle_mass, battery_config, sensitivity_vehicle, acceleration_surfaces, gear_acceleration, gear_hill_climb, gear_endurance, gear_operating_points, gear, balancing_rest, balancing_to_cutoff, thermal_pack_size, soc_estimation, soc_estimation_trace, gear_acceleration_tc, gear_hill_climb_tc, gear_endurance_tc, gear_tc, track_lap, track_gear_lap, track_gear_endurance, track_mass_endurance, track_modules_endurance, track_pace_endurance]
+
+# numpy's SIMD kernels every job of the workflow runs without (NPY_DISABLE_CPU_FEATURES, set by the
+# Snakefile; pipelines/core/numerics.py): AVX-512's, which round the last bit otherwise than AVX2's and
+# move the cell fits' parameters in their 6th digit. Without them every x86-64 CPU with AVX2 builds the
+# same fits and validation; names numpy does not dispatch on this machine (another architecture) are left out.
+numpy_disabled_simd: [X86_V4, AVX512_ICL, AVX512_SPR]

@@ -18,6 +18,7 @@ import subprocess
 from importlib import metadata
 from typing import Any
 
+from pipelines.core import numerics
 from pipelines.core.paths import ROOT
 
 CORE_PACKAGES = ("numpy", "scipy", "pandas", "pyarrow", "numba", "hydra-core", "omegaconf", "matplotlib", "snakemake")
@@ -150,8 +151,10 @@ def cpu() -> dict[str, str]:
     """The processor, as far as it can change a result's last bits.
 
     numba compiles the time loop for the host CPU (``llvm_cpu``) and NumPy
-    picks SIMD kernels by CPU features, so the same packages on another CPU
-    may round differently; bytes are only promised for the same CPU.
+    picks SIMD kernels by CPU features (``numpy_simd``: the ones in use, held
+    to one level in the workflow's jobs, pipelines/core/numerics.py), so the
+    same packages on another CPU may round differently; bytes are only
+    promised for the same CPU.
     """
     model = platform.processor()
     try:
@@ -165,7 +168,7 @@ def cpu() -> dict[str, str]:
         llvm_cpu = llvmlite.binding.get_host_cpu_name()
     except ImportError:
         llvm_cpu = None
-    return {"machine": platform.machine(), "cpu": model, "llvm_cpu": llvm_cpu}
+    return {"machine": platform.machine(), "cpu": model, "llvm_cpu": llvm_cpu, "numpy_simd": numerics.active_simd()}
 
 
 def environment() -> dict[str, str | None]:

@@ -440,6 +440,8 @@ class Plan:
         self._planned: dict[str, StudyPlan] = {}
         # conf/decision/*.yaml (pipelines/analysis/decision.py), set by load
         self.decisions: dict[str, Any] = {}
+        # conf/repro.yaml's numpy_disabled_simd, set by load: the Snakefile holds every job's numpy to it
+        self.numpy_disabled_simd: list[str] = []
 
     @classmethod
     def load(cls, conf_dir: str, validate: bool = True, cache: PlanCache | None = None) -> Plan:
@@ -513,6 +515,7 @@ class Plan:
                 )
         plan = cls(conf_dir, studies, published, report, sweep)
         plan.decisions = decisions
+        plan.numpy_disabled_simd = list(plain(typed["repro.yaml"])["numpy_disabled_simd"])
         plan.cache = cache
         return plan
 

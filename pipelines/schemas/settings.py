@@ -192,6 +192,9 @@ class ReproSettings:
     baseline_studies: list[str] | None = schema_field(
         None, "the studies (and decisions, conf/decision/) the baseline covers (null: every study)"
     )
+    numpy_disabled_simd: list[str] = schema_field(
+        [], "numpy's SIMD dispatch targets every job runs without (pipelines/core/numerics.py)"
+    )
 
 
 # --------------------------------------------------------------------------

@@ -214,6 +214,13 @@ def test_every_parquet_output_carries_its_provenance(built):
     assert "1/1 points of batch all" in log.read_text()
 
 
+def test_the_jobs_run_numpy_without_the_simd_targets_conf_repro_disables(built):
+    work, conf = built()
+    disabled = set(read_yaml(str(conf / "repro.yaml"))["numpy_disabled_simd"])
+    p = json.loads(read_metadata(str(work / "results" / "series" / "batches" / "all.parquet"))["provenance"])
+    assert p["cpu"]["numpy_simd"] and not disabled & set(p["cpu"]["numpy_simd"].split())
+
+
 def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_model(tmp_path):
     other = tmp_path / "other_checkout"
     (other / "model").mkdir(parents=True)
