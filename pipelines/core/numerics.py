@@ -54,10 +54,12 @@ def pin_numpy_simd(names: Iterable[str], environ: MutableMapping[str, str] = os.
     return value
 
 
-def active_simd() -> str:
-    """The dispatch targets this process's numpy uses ("X86_V3" under the pin on an x86-64 CPU with
-    AVX2): what a result's last bits depend on besides the packages and the CPU."""
+def active_simd(disabled: Iterable[str] = ()) -> str:
+    """The dispatch targets this process's numpy uses, less `disabled` (the pin, for a process that
+    starts jobs under it but imported numpy before): "X86_V3" under the pin on an x86-64 CPU with
+    AVX2. What a result's last bits depend on besides the packages and the CPU."""
     from numpy._core._multiarray_umath import __cpu_features__
 
     dispatch, _ = _targets()
-    return " ".join(t for t in dispatch if __cpu_features__.get(t)) or "baseline"
+    off = set(disabled)
+    return " ".join(t for t in dispatch if __cpu_features__.get(t) and t not in off) or "baseline"

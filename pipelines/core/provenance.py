@@ -15,6 +15,7 @@ import json
 import os
 import platform
 import subprocess
+from collections.abc import Iterable
 from importlib import metadata
 from typing import Any
 
@@ -147,7 +148,7 @@ def packages() -> dict[str, str | None]:
     return out
 
 
-def cpu() -> dict[str, str]:
+def cpu(numpy_disabled: Iterable[str] = ()) -> dict[str, str]:
     """The processor, as far as it can change a result's last bits.
 
     numba compiles the time loop for the host CPU (``llvm_cpu``) and NumPy
@@ -168,12 +169,18 @@ def cpu() -> dict[str, str]:
         llvm_cpu = llvmlite.binding.get_host_cpu_name()
     except ImportError:
         llvm_cpu = None
-    return {"machine": platform.machine(), "cpu": model, "llvm_cpu": llvm_cpu, "numpy_simd": numerics.active_simd()}
+    return {
+        "machine": platform.machine(),
+        "cpu": model,
+        "llvm_cpu": llvm_cpu,
+        "numpy_simd": numerics.active_simd(numpy_disabled),
+    }
 
 
-def environment() -> dict[str, str | None]:
-    """What must be equal for byte-identical outputs: Python, the core packages and the CPU."""
-    return {**packages(), **cpu()}
+def environment(numpy_disabled: Iterable[str] = ()) -> dict[str, str | None]:
+    """What must be equal for byte-identical outputs: Python, the core packages and the CPU, with the numpy
+    targets of jobs started under the pin `numpy_disabled` (conf/repro.yaml, pipelines/core/numerics.py)."""
+    return {**packages(), **cpu(numpy_disabled)}
 
 
 def collect(root: str = ROOT) -> dict[str, Any]:

@@ -101,6 +101,11 @@ class Settings:
     max_listed: int
     conf_dir: str
     studies: tuple[str, ...] | None = None  # conf/repro.yaml baseline_studies (None: every study)
+    numpy_disabled: tuple[str, ...] = ()  # conf/repro.yaml numpy_disabled_simd: the jobs' numpy runs without them
+
+    def environment(self) -> dict[str, str | None]:
+        """The environment the rebuild's jobs run in (this process imported numpy before the pin)."""
+        return provenance.environment(self.numpy_disabled)
 
     @classmethod
     def load(cls, conf_dir: str = os.path.join(ROOT, "conf"), root: str = ROOT) -> "Settings":
@@ -162,6 +167,7 @@ class Settings:
             int(get("max_listed")),
             os.path.abspath(conf_dir),
             None if studies is None else tuple(studies),
+            tuple(c.get("numpy_disabled_simd", [])),
         )
 
 
@@ -304,8 +310,11 @@ def read_manifest(report_dir: str) -> dict:
     return manifest
 
 
-def write_manifest(report_dir: str, skip: tuple[str, ...], studies: list[str] | None = None) -> dict:
-    """The manifest of a report folder covering `studies` (default: every study it has files of)."""
+def write_manifest(
+    report_dir: str, skip: tuple[str, ...], studies: list[str] | None = None, environment: dict | None = None
+) -> dict:
+    """The manifest of a report folder covering `studies` (default: every study it has files of), built in
+    `environment` (default: this process's, provenance.environment)."""
     files = hashes(report_dir, skip)
     if studies is None:
         studies = sorted({s for s in map(study_of, files) if s})
@@ -313,7 +322,7 @@ def write_manifest(report_dir: str, skip: tuple[str, ...], studies: list[str] | 
         "about": "sha256 of every table, figure, figure-data file and the report document of this folder, "
         "and the environment (packages, CPU) that built them, for the studies it covers; written by "
         "`python -m pipelines.repro accept`",
-        "environment": provenance.environment(),
+        "environment": environment or provenance.environment(),
         "built_from": provenance.code_version(),
         "studies": list(studies),
         "files": {rel: h for rel, h in files.items() if not outside(rel, studies)},
@@ -463,6 +472,7 @@ class Comparison:
     same_environment: bool
     baseline_environment: dict[str, str | None]
     n_files: int
+    environment: dict[str, str | None] = field(default_factory=provenance.environment)  # the rebuild's
 
     @property
     def passed(self) -> bool:
@@ -508,7 +518,8 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: str |
     for rel in [r for r in new if outside(r, covered) and r not in old]:
         extra.setdefault(study_of(rel) or "", []).append(rel)
         del new[rel]
-    same_environment = manifest.get("environment") == provenance.environment()
+    now = settings.environment()
+    same_environment = manifest.get("environment") == now
     groups: dict[str, list[str]] = {}
     for rel in differing(old, new):
         groups.setdefault(artifact(rel)[0], []).append(rel)
@@ -565,17 +576,21 @@ def compare(baseline_dir: str, new_dir: str, settings: Settings, diff_dir: str |
             f.fails |= f.name == "README.md"
     order = {"figure": 0, "table": 1}
     findings.sort(key=lambda f: (f.outside, order.get(f.name.split()[0], 2), f.name))
-    return Comparison(findings, same_environment, manifest.get("environment", {}), len(old))
+    return Comparison(findings, same_environment, manifest.get("environment", {}), len(old), now)
 
 
 def summary(c: Comparison, max_listed: int, width: int = 160) -> str:
-    now = provenance.environment()
+    now = c.environment
     pkgs = (
         "the baseline's environment"
         if c.same_environment
         else (
             "another environment than the baseline's ("
-            + ", ".join(f"{k} {v} -> {now.get(k)}" for k, v in c.baseline_environment.items() if now.get(k) != v)
+            + ", ".join(
+                f"{k} {c.baseline_environment.get(k)} -> {now.get(k)}"
+                for k in dict.fromkeys([*c.baseline_environment, *now])
+                if now.get(k) != c.baseline_environment.get(k)
+            )
             + "), so files are judged on their data"
         )
     )
@@ -749,7 +764,7 @@ def accept(
         for rel in hashes(staged, settings.skip):
             if outside(rel, studies) and rel != USER_STUDIES:
                 os.remove(os.path.join(staged, rel))
-    manifest = write_manifest(staged, settings.skip, studies)
+    manifest = write_manifest(staged, settings.skip, studies, settings.environment())
     os.remove(os.path.join(staged, MARKER))  # its manifest marks it from now on
     # Swap by renames, so that an interruption leaves either the old or the new baseline in place.
     if os.path.exists(old):

@@ -59,3 +59,16 @@ def test_the_active_targets_are_part_of_the_cpu_a_result_records():
 
     assert provenance.cpu()["numpy_simd"] == numerics.active_simd()
     assert set(numerics.active_simd().split()) <= {*DISPATCH, "baseline"}
+
+
+def test_the_targets_a_pinned_job_runs_leave_out_the_disabled_ones():
+    disabled = [t for t in DISPATCH if t != DISPATCH[0]]
+    assert set(numerics.active_simd(disabled).split()) <= {DISPATCH[0], "baseline"}
+
+
+def test_the_repro_check_judges_the_environment_its_jobs_run_in():
+    from pipelines.repro import check
+
+    settings = check.Settings.load()
+    assert tuple(CONFIGURED) == settings.numpy_disabled
+    assert not set(CONFIGURED) & set(settings.environment()["numpy_simd"].split())

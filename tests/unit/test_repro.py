@@ -75,6 +75,16 @@ def test_the_manifest_records_the_packages_and_cpu_that_built_the_baseline(basel
     assert {"numpy", "matplotlib", "python", "cpu", "llvm_cpu"} <= set(env)
 
 
+def test_a_key_the_baseline_environment_lacks_is_named_as_what_differs(tmp_path, baseline):
+    manifest = json.loads((baseline / "manifest.json").read_text())
+    del manifest["environment"]["numpy_simd"]
+    (baseline / "manifest.json").write_text(json.dumps(manifest))
+    tiny_report(tmp_path / "new")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    assert not result.same_environment
+    assert f"numpy_simd None -> {provenance.cpu()['numpy_simd']}" in repro.summary(result, 8)
+
+
 def test_an_identical_rebuild_passes_with_no_findings(tmp_path, baseline):
     tiny_report(tmp_path / "new")
     result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
