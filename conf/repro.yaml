@@ -27,6 +27,8 @@ baseline_studies: [reference, gear_ratio, vehicle_mass, battery_config, sensitiv
 
 # numpy's SIMD kernels every job of the workflow runs without (NPY_DISABLE_CPU_FEATURES, set by the
 # Snakefile; pipelines/core/numerics.py): AVX-512's, which round the last bit otherwise than AVX2's and
-# move the cell fits' parameters in their 6th digit. Without them every x86-64 CPU with AVX2 builds the
-# same fits and validation; names numpy does not dispatch on this machine (another architecture) are left out.
-numpy_disabled_simd: [X86_V4, AVX512_ICL, AVX512_SPR]
+# move the cell fits' parameters in their 6th digit. Without them, under numpy 2.4 (the lock's), a Zen 5
+# builds the fits and validation of a Zen 3 byte for byte. numpy 2.4's names first, then the AVX-512
+# targets numpy 2.0 to 2.3 dispatch (measured only under 2.4); each call keeps the names its numpy
+# dispatches on the machine and leaves out the rest (another version's, another architecture's).
+numpy_disabled_simd: [X86_V4, AVX512_ICL, AVX512_SPR, AVX512F, AVX512CD, AVX512_KNL, AVX512_KNM, AVX512_SKX, AVX512_CLX, AVX512_CNL]

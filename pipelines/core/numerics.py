@@ -7,9 +7,11 @@ the cell fits amplify that: their parameters are ill-conditioned (tau1 against
 R1), so a last bit moves a fitted parameter in its 6th digit, the written cell
 files with it, and the validation's errors by up to 2e-4 of their value, more
 than the reproducibility check allows (conf/repro.yaml, tolerance). With the
-AVX-512 targets disabled, every x86-64 CPU with AVX2 runs the same kernels and
-builds the same fitted parameters; measured: on a Zen 5, the rebuilt cell files
-and validation equal, byte for byte, those of the baseline built on a Zen 3.
+AVX-512 targets disabled, an x86-64 CPU with AVX2 runs numpy's AVX2 kernels
+whether or not it has AVX-512; measured under numpy 2.4: on a Zen 5, the
+rebuilt cell files and validation equal, byte for byte, those of the baseline
+built on a Zen 3 (OpenBLAS, which picks its own kernels by CPU, moved nothing:
+the fits are the same under OPENBLAS_CORETYPE=Haswell).
 
 The Snakefile sets it for the processes it starts (the jobs read it when they
 import numpy); its own process imported numpy before it could, and computes
@@ -22,6 +24,7 @@ from collections.abc import Iterable, MutableMapping
 from model.schema import ConfigError
 
 ENV = "NPY_DISABLE_CPU_FEATURES"
+ENABLE_ENV = "NPY_ENABLE_CPU_FEATURES"  # numpy refuses to import with both set
 KEY = "numpy_disabled_simd"  # conf/repro.yaml
 
 
@@ -48,9 +51,11 @@ def disabled_for_numpy(names: Iterable[str], shown: str = "conf/repro.yaml") -> 
 
 def pin_numpy_simd(names: Iterable[str], environ: MutableMapping[str, str] = os.environ, **kw) -> str:
     """Disable these numpy dispatch targets for the processes started from here; returns the value set.
-    It replaces a value the caller's environment had: the configuration says what the results run on."""
+    It replaces what the caller's environment said of numpy's targets (either variable): the configuration
+    says what the results run on."""
     value = " ".join(disabled_for_numpy(names, **kw))
     environ[ENV] = value
+    environ.pop(ENABLE_ENV, None)
     return value
 
 

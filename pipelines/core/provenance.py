@@ -184,7 +184,14 @@ def environment(numpy_disabled: Iterable[str] = ()) -> dict[str, str | None]:
 
 
 def collect(root: str = ROOT) -> dict[str, Any]:
-    return {"code": code_version(root), "packages": packages(), "cpu": cpu(), "platform": platform.platform()}
+    return {
+        "code": code_version(root),
+        "packages": packages(),
+        "cpu": cpu(),
+        "platform": platform.platform(),
+        # the pin this process started under (the Snakefile's, pipelines/core/numerics.py), None outside it
+        "numpy_disabled_cpu_features": os.environ.get(numerics.ENV),
+    }
 
 
 def as_metadata(root: str = ROOT) -> dict[str, str]:

@@ -472,7 +472,7 @@ class Comparison:
     same_environment: bool
     baseline_environment: dict[str, str | None]
     n_files: int
-    environment: dict[str, str | None] = field(default_factory=provenance.environment)  # the rebuild's
+    environment: dict[str, str | None]  # the rebuild's jobs' (Settings.environment), not this process's
 
     @property
     def passed(self) -> bool:

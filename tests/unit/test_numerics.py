@@ -29,6 +29,7 @@ def test_the_pin_names_the_configured_targets_numpy_dispatches():
     assert env[numerics.ENV] == value == " ".join(t for t in CONFIGURED if t in DISPATCH)
 
 
+@pytest.mark.skipif(not DISPATCH, reason="this numpy dispatches no target")
 def test_the_pin_leaves_out_another_architectures_names():
     env = {}
     numerics.pin_numpy_simd(["ASIMDHP_NOT_HERE", *DISPATCH[-1:]], environ=env)
@@ -39,6 +40,12 @@ def test_the_pin_replaces_a_value_the_environment_had():
     env = {numerics.ENV: "X86_V3"}
     numerics.pin_numpy_simd([], environ=env)
     assert env[numerics.ENV] == ""
+
+
+def test_the_pin_clears_numpys_enable_variable_which_would_stop_every_import():
+    env = {numerics.ENABLE_ENV: "X86_V3"}
+    numerics.pin_numpy_simd(CONFIGURED, environ=env)
+    assert numerics.ENABLE_ENV not in env
 
 
 @pytest.mark.skipif(not BASELINE, reason="this numpy has no baseline targets")
@@ -61,6 +68,7 @@ def test_the_active_targets_are_part_of_the_cpu_a_result_records():
     assert set(numerics.active_simd().split()) <= {*DISPATCH, "baseline"}
 
 
+@pytest.mark.skipif(not DISPATCH, reason="this numpy dispatches no target")
 def test_the_targets_a_pinned_job_runs_leave_out_the_disabled_ones():
     disabled = [t for t in DISPATCH if t != DISPATCH[0]]
     assert set(numerics.active_simd(disabled).split()) <= {DISPATCH[0], "baseline"}

@@ -75,6 +75,15 @@ def test_the_manifest_records_the_packages_and_cpu_that_built_the_baseline(basel
     assert {"numpy", "matplotlib", "python", "cpu", "llvm_cpu"} <= set(env)
 
 
+def test_the_check_judges_the_rebuild_by_the_environment_its_jobs_ran_in(tmp_path, baseline, monkeypatch):
+    jobs = {**provenance.environment(), "numpy_simd": "the jobs' own"}
+    monkeypatch.setattr(repro.Settings, "environment", lambda self: jobs)
+    tiny_report(tmp_path / "new")
+    result = repro.compare(str(baseline), str(tmp_path / "new"), settings(tmp_path))
+    assert result.environment == jobs and not result.same_environment
+    assert "numpy_simd" in repro.summary(result, 8).split("\n")[0]
+
+
 def test_a_key_the_baseline_environment_lacks_is_named_as_what_differs(tmp_path, baseline):
     manifest = json.loads((baseline / "manifest.json").read_text())
     del manifest["environment"]["numpy_simd"]

@@ -16,7 +16,7 @@ import pytest
 
 from model.io import read_metadata
 from model.schema import read_yaml
-from pipelines.core import provenance
+from pipelines.core import numerics, provenance
 from pipelines.jobs import aggregate
 from pipelines.planning import plan
 from pipelines.planning.plan import PAPER_TABLES, SCOPE_FIGURES
@@ -216,9 +216,10 @@ def test_every_parquet_output_carries_its_provenance(built):
 
 def test_the_jobs_run_numpy_without_the_simd_targets_conf_repro_disables(built):
     work, conf = built()
-    disabled = set(read_yaml(str(conf / "repro.yaml"))["numpy_disabled_simd"])
+    configured = read_yaml(str(conf / "repro.yaml"))["numpy_disabled_simd"]
     p = json.loads(read_metadata(str(work / "results" / "series" / "batches" / "all.parquet"))["provenance"])
-    assert p["cpu"]["numpy_simd"] and not disabled & set(p["cpu"]["numpy_simd"].split())
+    assert p["numpy_disabled_cpu_features"] == " ".join(numerics.disabled_for_numpy(configured))
+    assert p["cpu"]["numpy_simd"] and not set(configured) & set(p["cpu"]["numpy_simd"].split())
 
 
 def test_the_workflow_refuses_to_run_jobs_that_would_import_another_copy_of_the_model(tmp_path):
