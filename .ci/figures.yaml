@@ -1,16 +1,16 @@
 # The figures of the last recorded run of .ci/run, which wrote this file (commit it after a CI run); the manual's
 # page "Measured by CI" (measured.md, made by docs/hooks.py) is built from it. Times in seconds, wall clock.
 recorded_by: .ci/run
-commit: 088c2f7
-date: 2026-12-24
+commit: 3dc344e
+date: 2026-12-25
 machine: 2 cores, Python 3.11.7
-environment_s: 69
-tests_s: 306
-tests_passed: 1414
+environment_s: 75
+tests_s: 321
+tests_passed: 1416
 tests_skipped: 2
-tests_unit: 1370
-reproducibility_check_s: 317
-cluster_step_s: 758
+tests_unit: 1372
+reproducibility_check_s: 302
+cluster_step_s: 834
 cluster_tests_passed: 2
-total_s: 1698
+total_s: 1759
 notes: {}
