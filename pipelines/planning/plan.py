@@ -515,7 +515,7 @@ class Plan:
                 )
         plan = cls(conf_dir, studies, published, report, sweep)
         plan.decisions = decisions
-        plan.numpy_disabled_simd = list(plain(typed["repro.yaml"])["numpy_disabled_simd"])
+        plan.numpy_disabled_simd = list(typed["repro.yaml"].numpy_disabled_simd)
         plan.cache = cache
         return plan
 
