@@ -932,6 +932,9 @@ class Config:
     objective: ObjectiveConfig = field(default_factory=ObjectiveConfig)
 
 
+_registered_in = None  # the ConfigStore register() filled
+
+
 def register() -> None:
     """Make the schema known to Hydra as the config ``schema``.
 
@@ -942,8 +945,14 @@ def register() -> None:
     """
     from hydra.core.config_store import ConfigStore
 
+    global _registered_in
     cs = ConfigStore.instance()
+    # Each store converts a dataclass tree to a structured config (some 50 ms in all), and every compose
+    # asks for the schema: it is stored once per ConfigStore, whose nodes Hydra copies on each load.
+    if _registered_in is cs and "schema.yaml" in cs.repo:
+        return
     cs.store(name="schema", node=Config)
     for group, (_, options) in OPTIONS.items():
         for option, node in options.items():
             cs.store(group=group.replace(".", "/"), name=f"schema_{option}", node=node)  # battery.estimator: nested
+    _registered_in = cs

@@ -38,3 +38,22 @@ def test_each_structured_config_is_the_callers_own():
     first = schema.structured(model.config.VehicleConfig)
     first.mass_kg = 1.0
     assert OmegaConf.is_missing(schema.structured(model.config.VehicleConfig), "mass_kg")  # required: unset
+
+
+def test_the_schema_is_stored_in_hydras_config_store_once_and_again_in_an_emptied_store():
+    from hydra.core.config_store import ConfigStore
+
+    store = ConfigStore.instance()
+    model.config.register()
+    kept = store.repo["schema.yaml"]
+    model.config.register()
+    assert store.repo["schema.yaml"] is kept
+    saved = dict(store.repo)  # Hydra's own configs are in the store too
+    store.repo.clear()
+    try:
+        model.config.register()
+        assert store.repo["schema.yaml"] is not kept
+        assert "schema_magic_formula.yaml" in store.repo["tyre"]
+    finally:
+        store.repo.clear()
+        store.repo.update(saved)
