@@ -17,6 +17,10 @@ that composes each base once pays nothing for it; a config of Hydra's or of the 
 of the tree would shadow, counts as a file that is not there), and further copies find it. A base whose
 files name an ``optional`` default, whose absence is not in that list, keeps the whole tree's key.
 
+A base is also stored on disk (model/base_store.py) with the key it was kept by, so a process finds
+what another composed on a tree whose files have the same bytes: the planner's bases serve the jobs it
+starts, one test worker's serve the other, and a second call of the app composes nothing.
+
 An override is a group's exactly as Hydra tells it (``group_exists`` of its own config repository, a
 value that is not a dict). Hydra composes the whole call itself, keeping nothing, for a sweep, an
 override of Hydra's own config, a tree with a symbolic link in it, or a search path with a plugin's
@@ -35,6 +39,7 @@ from typing import Any
 
 from omegaconf import DictConfig, open_dict
 
+from . import base_store
 from .config import register
 
 SIZE = 32  # bases kept: a planner composes one per scenario and group choice, 10 to 30 for the paper
@@ -50,14 +55,20 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
         return hydra_compose(config_dir, overrides)
     groups, values = split
     digests: dict = {}  # this call's digests of the tree and of read lists, each made once
-    kept = _kept(config_dir, tuple(groups), digests)
+    name = tuple(groups)
+    kept = _kept(config_dir, name, digests)
     if kept is None:
-        if any(key[0] == tuple(groups) for key in _bases):  # composed before, on another tree: key it by its reads
-            cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
-        else:  # a process that composes a base once pays nothing for keeping it
-            (cfg, choices), reads = hydra_compose(config_dir, groups), None
-        key = (tuple(groups), reads, _digest(config_dir, reads, digests))
-        _bases[key] = kept = (cfg, choices)
+        stored = base_store.versions(name)  # what other processes composed (model/base_store.py)
+        found = next((v for v in stored if v[1] == _digest(config_dir, v[0], digests)), None)
+        if found is None:
+            if stored or any(key[0] == name for key in _bases):  # composed before, on another tree: key it by its reads
+                cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
+            else:  # a base composed for the first time pays nothing for keeping it
+                (cfg, choices), reads = hydra_compose(config_dir, groups), None
+            found = (reads, _digest(config_dir, reads, digests), cfg, choices)
+            base_store.store(name, found, stored)
+        reads, digest, cfg, choices = found
+        _bases[(name, reads, digest)] = kept = (cfg, choices)
         if len(_bases) > SIZE:
             _bases.popitem(last=False)
     base, choices = kept

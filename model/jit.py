@@ -58,7 +58,6 @@ import hashlib
 import logging
 import os
 import pickle
-import shutil
 
 try:
     import fcntl
@@ -69,6 +68,8 @@ import llvmlite.binding
 from numba import config, njit, types
 from numba.core.caching import FunctionCache, IndexDataCacheFile
 from numba.extending import intrinsic
+
+from . import cache_folders
 
 
 def cpu_key() -> str:
@@ -103,36 +104,12 @@ def sources_key() -> str:
 
 def _prune(cpu_tree: str, keep: str) -> None:
     """Remove all but the newest KEEP_SOURCE_VERSIONS source subfolders of a CPU's folder (keep is kept)."""
-    try:
-        versions = [e for e in os.scandir(cpu_tree) if e.is_dir() and e.name.startswith("src-") and e.name != keep]
-        versions.sort(key=lambda e: e.stat().st_mtime, reverse=True)
-    except OSError:
-        return
-    for old in versions[KEEP_SOURCE_VERSIONS - 1 :]:
-        shutil.rmtree(old.path, ignore_errors=True)
+    cache_folders.prune(cpu_tree, keep, KEEP_SOURCE_VERSIONS)
 
 
 def cache_dir() -> str:
     """Where the compiled kernels of this CPU and this version of the model are cached (the module's docstring)."""
-    src = sources_key()
-    home = os.path.join(os.path.expanduser("~"), ".cache", "ebaja-powertrain")
-    for root in (os.path.join(MODEL_DIR, "__pycache__"), home):
-        cpu_tree = os.path.join(root, "numba", cpu_key())
-        tree = os.path.join(cpu_tree, src)
-        try:
-            fresh = not os.path.isdir(tree)
-            os.makedirs(tree, exist_ok=True)
-            if not os.access(tree, os.W_OK):
-                continue
-        except OSError:
-            continue
-        if fresh:
-            _prune(cpu_tree, src)
-        else:
-            with contextlib.suppress(OSError):  # newest = last used, not last made: a branch switched back to stays
-                os.utime(tree)
-        return tree
-    return tree
+    return cache_folders.versioned_folder(os.path.join("numba", cpu_key()), sources_key(), KEEP_SOURCE_VERSIONS)
 
 
 # Set before any kernel below is decorated: numba picks a function's cache folder when it is defined.
