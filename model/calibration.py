@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
+from .jit import kernel
 from .measured import MeasuredTest
 from .schema import ConfigError
 
@@ -114,10 +115,16 @@ def rc_voltage(t, i, r1, tau, v0=0.0):
     a = np.exp(-np.diff(t) / tau)
     v = np.empty(t.size)
     v[0] = v0
-    drive = r1 * i[1:] * (1.0 - a)
+    _recur(v, a, r1 * i[1:] * (1.0 - a))
+    return v
+
+
+@kernel
+def _recur(v, a, drive):
+    """v[n+1] = v[n] a[n] + drive[n]: compiled, since a fit asks for it thousands of times; a product and a
+    sum, each rounded, as NumPy rounds them (no fused multiply-add without fastmath)."""
     for n in range(a.size):
         v[n + 1] = v[n] * a[n] + drive[n]
-    return v
 
 
 def _fit(residual, x0, lower, upper, what):

@@ -8,13 +8,15 @@ hierarchical pack of its arrangement, each series group with its own voltage.
 
 from __future__ import annotations
 
+import functools
+import types
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import battery, thermal
 from .config import BatteryConfig
-from .jit import first_call
+from .jit import first_call, kernel
 
 
 @dataclass(frozen=True)
@@ -40,25 +42,47 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
     thermal_p = thermal.params(b, dt)
     state = battery.initial_state(b, p)
     w = battery.work_arrays(p)
-    step = battery.pack_step(p, thermal_p)
     n = time_s.size
     g = battery.series_groups(p)
     pack_v = np.empty(n)
     group_v = np.empty((n, g))
-    temp = np.empty(n)
+    temps = np.empty((n, state.temperature.size))  # each cell's: their mean is numpy's, as a run's record is
     soc = np.empty(n)
     first = first_call(battery.rest, state, p, dt, w, thermal_p)
     pack_v[0] = first.terminal_v
     group_v[0] = w.v_group
-    temp[0] = state.temperature.mean()
+    temps[0] = state.temperature.ravel()
     soc[0] = first.soc_pack
-    for k in range(1, n):
-        args = (state, p, dt, w, float(current_a[k]), False, thermal_p)
-        out = first_call(step, *args) if k == 1 else step(*args)  # the lock only where it may compile
-        pack_v[k] = out.terminal_v
-        group_v[k] = w.v_group
-        temp[k] = state.temperature.mean()
-        soc[k] = out.soc_pack
+    steps = _steps_for(thermal_p.lumped, p.two_rc)
+    first_call(
+        steps, state, p, dt, w, np.ascontiguousarray(current_a, dtype=float), False, thermal_p, pack_v, group_v, temps, soc
+    )
     current = np.asarray(current_a, float).copy()
     current[0] = 0.0
+    temp = temps.mean(axis=1)
     return Replayed(time_s, current, pack_v, group_v, temp, soc, np.cumsum(current * dt) / 3600.0)
+
+
+PACK_STEP = battery.advance  # the pack's compiled step in each variant of _steps (_steps_for)
+
+
+def _steps(state, p, dt, w, current, track, thermal_p, pack_v, group_v, temps, soc):
+    """Steps 1 to N-1 of a replay, compiled with the pack's step, PACK_STEP, a constant of each variant: called
+    from Python once a step, the step's own work was a few per cent of the call (its arguments typed anew)."""
+    for k in range(1, current.size):
+        out = PACK_STEP(state, p, dt, w, current[k], track, thermal_p)
+        pack_v[k] = out.terminal_v
+        group_v[k, :] = w.v_group
+        temps[k, :] = state.temperature.ravel()
+        soc[k] = out.soc_pack
+
+
+@functools.cache
+def _steps_for(lumped: bool, two_rc: bool):
+    """_steps compiled for one kind of pack (as timeloop.loop_for: one source, a name per variant)."""
+    name = "_steps" + ("_thermal" if lumped else "") + ("_2rc" if two_rc else "")
+    namespace = dict(_steps.__globals__, PACK_STEP=battery.pack_step_for(lumped, two_rc))
+    variant = types.FunctionType(_steps.__code__, namespace, name, _steps.__defaults__)
+    variant.__qualname__ = name
+    variant.__doc__ = _steps.__doc__
+    return kernel(variant)

@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from model import ConfigError, battery, to_config
+from model import ConfigError, battery, thermal, to_config
 from model.replay import replay
 from pipelines.measurement import validation
 from tests.helpers import ROOT, cfg
@@ -58,6 +58,25 @@ def test_a_replay_counts_the_charge_it_delivers(flat_cell):
     t = np.arange(0.0, 361.0, 1.0)
     r = replay(flat_cell, t, np.full(t.size, 10.0))
     assert r.charge_ah[-1] == pytest.approx(1.0) and r.soc[-1] == pytest.approx(0.9)
+
+
+@pytest.mark.parametrize("name", ["cell_1c", "cell_1c_2rc", "module_1c", "module_1c_2rc"])
+@pytest.mark.parametrize("lumped", [True, False])
+def test_a_replay_is_the_packs_own_step_taken_once_a_step_to_the_last_bit(name, lumped):
+    v = validation.load(os.path.join(ROOT, "conf", "validation", f"{name}.yaml"))
+    b = validation.battery_config(v, None)
+    b = dataclasses.replace(b, thermal=dataclasses.replace(b.thermal, model="lumped" if lumped else "isothermal"))
+    t = np.arange(0.0, 1201.0, 2.0)
+    current = np.where(t < 600.0, 30.0, -12.0) * b.cells_in_parallel / 2
+    r = replay(b, t, current)
+    p, thermal_p = battery.params(b, 2.0), thermal.params(b, 2.0)
+    state, w = battery.initial_state(b, p), battery.work_arrays(p)
+    battery.rest(state, p, 2.0, w, thermal_p)
+    step = battery.pack_step(p, thermal_p)
+    for k in range(1, t.size):
+        out = step(state, p, 2.0, w, float(current[k]), False, thermal_p)
+        assert (out.terminal_v, out.soc_pack) == (r.pack_voltage_v[k], r.soc[k]), k
+        assert np.array_equal(w.v_group, r.group_voltage_v[k]) and state.temperature.mean() == r.temperature_k[k], k
 
 
 def test_the_time_weighted_rmse_of_a_constant_error_is_that_error():
