@@ -53,10 +53,9 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
     group_v[0] = w.v_group
     temps[0] = state.temperature.ravel()
     soc[0] = first.soc_pack
+    currents = np.ascontiguousarray(current_a, dtype=float)
     steps = _steps_for(thermal_p.lumped, p.two_rc)
-    first_call(
-        steps, state, p, dt, w, np.ascontiguousarray(current_a, dtype=float), False, thermal_p, pack_v, group_v, temps, soc
-    )
+    first_call(steps, state, p, dt, w, currents, False, thermal_p, pack_v, group_v, temps, soc)
     current = np.asarray(current_a, float).copy()
     current[0] = 0.0
     temp = temps.mean(axis=1)
