@@ -86,6 +86,11 @@ class _Configs(collections.abc.Mapping):
     def __len__(self):
         return len(self._points)
 
+    def objects(self) -> dict:
+        """The point ids to their validated configs (model.config.Config): what the YAML is written from,
+        compared without writing it."""
+        return {pid: self._resolver.resolve(self._study, p).config for pid, p in self._points.items()}
+
 
 def load_studies(conf):
     """Every study of the conf tree `conf` and their points' configs, as pipelines.studies.reader.load gives them:

@@ -26,7 +26,7 @@ def test_the_same_seed_and_n_give_the_same_ids_and_values_on_every_load(conf, mo
     first, configs_first = load(conf)
     second, configs_second = load(conf)
     assert [(p.id, p.values) for p in first["s"].points] == [(p.id, p.values) for p in second["s"].points]
-    assert configs_first == configs_second
+    assert {n: c.objects() for n, c in configs_first.items()} == {n: c.objects() for n, c in configs_second.items()}
 
 
 def test_another_seed_places_other_points(conf):

@@ -84,7 +84,7 @@ def test_point_ids_are_the_same_on_every_load(conf):
     first, configs_first = load(conf)
     second, configs_second = load(conf)
     assert [p.id for p in first["grid"].points] == [p.id for p in second["grid"].points]
-    assert configs_first == configs_second
+    assert {n: c.objects() for n, c in configs_first.items()} == {n: c.objects() for n, c in configs_second.items()}
 
 
 def test_int_and_float_values_keep_their_type(conf):
