@@ -7,8 +7,8 @@ files its defaults list read, or of the whole tree), the config and Hydra's grou
 takes a version whose files have the same bytes in its own tree, as it takes a base it kept itself.
 
 The folder (model/cache_folders.py) is named by a digest of the schema's code (model/config.py,
-model/schema.py), of this module and model/composition.py, and of the versions of Python, Hydra and
-OmegaConf: what else shapes a composed config. A file that cannot be read back whole, or holds anything
+model/schema.py), of this module and model/composition.py, and of the versions of Python, Hydra,
+OmegaConf and PyYAML: what else shapes a composed config. A file that cannot be read back whole, or holds anything
 but such a list, is composed again and rewritten, never trusted; each file is written to a temporary
 name and renamed, so a reader sees a whole file or none.
 """
@@ -37,8 +37,10 @@ def folder() -> str:
     """This version's folder of the store."""
     import hydra
     import omegaconf
+    import yaml
 
-    digest = hashlib.sha256(f"{sys.version_info[:2]} {hydra.__version__} {omegaconf.__version__}".encode())
+    versions = f"{sys.version_info[:2]} {hydra.__version__} {omegaconf.__version__} {yaml.__version__}"
+    digest = hashlib.sha256(versions.encode())
     for name in _SHAPERS:
         with open(os.path.join(cache_folders.MODEL_DIR, name), "rb") as fh:
             digest.update(name.encode() + b"\0" + fh.read() + b"\0")
@@ -91,7 +93,7 @@ def store(groups: tuple[str, ...], version: tuple[Any, str, Any, dict], older: l
     try:
         data = MAGIC + pickle.dumps((groups, kept), protocol=pickle.HIGHEST_PROTOCOL)
         handle, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix=".tmp-")
-    except Exception:  # a config that does not pickle, a folder that cannot be written: not kept, not an error
+    except Exception:  # a folder that cannot be written: the base is not kept on disk, which is no error
         return
     try:
         with os.fdopen(handle, "wb") as fh:

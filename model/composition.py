@@ -19,7 +19,7 @@ files name an ``optional`` default, whose absence is not in that list, keeps the
 
 A base is also stored on disk (model/base_store.py) with the key it was kept by, so a process finds
 what another composed on a tree whose files have the same bytes: the planner's bases serve the jobs it
-starts, one test worker's serve the other, and a second call of the app composes nothing.
+starts, one test worker's serve the other, and a script's second call of ``model.compose`` composes nothing.
 
 An override is a group's exactly as Hydra tells it (``group_exists`` of its own config repository, a
 value that is not a dict). Hydra composes the whole call itself, keeping nothing, for a sweep, an

@@ -85,7 +85,7 @@ def cpu_key() -> str:
 
 VECTOR_WIDTH = 4  # doubles in an AVX2 register
 
-MODEL_DIR = os.path.dirname(os.path.abspath(__file__))
+MODEL_DIR = cache_folders.MODEL_DIR
 KEEP_SOURCE_VERSIONS = 4  # cache subfolders kept per CPU: a few checkouts' worth when switching branches
 
 
@@ -100,11 +100,6 @@ def sources_key() -> str:
         with open(os.path.join(MODEL_DIR, name), "rb") as f:
             digest.update(name.replace(os.sep, "/").encode() + b"\0" + f.read() + b"\0")
     return "src-" + digest.hexdigest()[:12]
-
-
-def _prune(cpu_tree: str, keep: str) -> None:
-    """Remove all but the newest KEEP_SOURCE_VERSIONS source subfolders of a CPU's folder (keep is kept)."""
-    cache_folders.prune(cpu_tree, keep, KEEP_SOURCE_VERSIONS)
 
 
 def cache_dir() -> str:

@@ -35,6 +35,9 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
 
     time_s is a uniform grid. The state starts as b says (soc_initial, the spread, thermal.initial_*).
     """
+    currents = np.ascontiguousarray(current_a, dtype=float)
+    if currents.shape != np.shape(time_s):  # the compiled steps write a row per current, unchecked
+        raise ValueError(f"replay: expected a current for each time, got {currents.shape} for {np.shape(time_s)}")
     dt = float(time_s[1] - time_s[0])
     if not np.allclose(np.diff(time_s), dt, rtol=1e-9, atol=1e-9):
         raise ValueError("replay: expected a uniform time grid")
@@ -53,10 +56,9 @@ def replay(b: BatteryConfig, time_s: np.ndarray, current_a: np.ndarray) -> Repla
     group_v[0] = w.v_group
     temps[0] = state.temperature.ravel()
     soc[0] = first.soc_pack
-    currents = np.ascontiguousarray(current_a, dtype=float)
     steps = _steps_for(thermal_p.lumped, p.two_rc)
     first_call(steps, state, p, dt, w, currents, False, thermal_p, pack_v, group_v, temps, soc)
-    current = np.asarray(current_a, float).copy()
+    current = currents.copy()
     current[0] = 0.0
     temp = temps.mean(axis=1)
     return Replayed(time_s, current, pack_v, group_v, temp, soc, np.cumsum(current * dt) / 3600.0)
@@ -66,8 +68,8 @@ PACK_STEP = battery.advance  # the pack's compiled step in each variant of _step
 
 
 def _steps(state, p, dt, w, current, track, thermal_p, pack_v, group_v, temps, soc):
-    """Steps 1 to N-1 of a replay, compiled with the pack's step, PACK_STEP, a constant of each variant: called
-    from Python once a step, the step's own work was a few per cent of the call (its arguments typed anew)."""
+    """Steps 1 to N-1 of a replay, compiled with the pack's step, PACK_STEP, a constant of each variant: a call
+    from Python per step would cost far more than the step (numba types its NamedTuple arguments on each call)."""
     for k in range(1, current.size):
         out = PACK_STEP(state, p, dt, w, current[k], track, thermal_p)
         pack_v[k] = out.terminal_v

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from model import jit, timeloop
+from model import cache_folders, jit, timeloop
 from tests.helpers import ROOT
 
 
@@ -60,7 +60,7 @@ def test_only_the_newest_source_versions_are_kept_in_a_cpu_folder(tmp_path):
         folder.mkdir()
         os.utime(folder, (1_000_000 + n, 1_000_000 + n))
     (tmp_path / "unrelated").mkdir()
-    jit._prune(str(tmp_path), keep="src-000000000000")
+    cache_folders.prune(str(tmp_path), "src-000000000000", jit.KEEP_SOURCE_VERSIONS)
     left = sorted(p.name for p in tmp_path.iterdir())
     newest = [f"src-{n:012d}" for n in range(4, jit.KEEP_SOURCE_VERSIONS + 3)]
     assert left == ["src-000000000000", *newest, "unrelated"]

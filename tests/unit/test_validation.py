@@ -54,6 +54,13 @@ def test_the_shipped_two_branch_cell_steps_with_its_second_branch():
     assert p.two_rc and np.all(np.asarray(b.cell.tau1_s) < np.asarray(b.cell.tau2_s))
 
 
+@pytest.mark.parametrize("extra", [-1, 1])
+def test_a_replay_with_a_current_for_other_than_each_time_is_refused(flat_cell, extra):
+    t = np.arange(0.0, 11.0, 1.0)
+    with pytest.raises(ValueError, match=rf"expected a current for each time, got \({11 + extra},\) for \(11,\)"):
+        replay(flat_cell, t, np.full(t.size + extra, 10.0))
+
+
 def test_a_replay_counts_the_charge_it_delivers(flat_cell):
     t = np.arange(0.0, 361.0, 1.0)
     r = replay(flat_cell, t, np.full(t.size, 10.0))
