@@ -3,7 +3,8 @@
 Every process that composes (Snakemake's planner, each job, ``python -m model``, each test worker) would
 otherwise pay Hydra's 0.3 to 0.5 s per base again. A base is stored under its group overrides, as the
 list of its versions: for each, what it was keyed by in the process that composed it (the digest of the
-files its defaults list read, or of the whole tree), the config and Hydra's group choices. A process
+files its defaults list read, or of the whole tree), the config pickled (as composition.py keeps it, so a
+version is loaded only by the call that takes it) and Hydra's group choices. A process
 takes a version whose files have the same bytes in its own tree, as it takes a base it kept itself.
 
 The folder (model/cache_folders.py) is named by a digest of the schema's code (model/config.py,
@@ -52,9 +53,9 @@ def _path(groups: tuple[str, ...]) -> str:
     return os.path.join(folder(), name + ".pickle")
 
 
-def versions(groups: tuple[str, ...]) -> list[tuple[Any, str, Any, dict]]:
-    """The stored versions of a base, newest first: (reads, digest, config, choices); none if the file is
-    missing or damaged."""
+def versions(groups: tuple[str, ...]) -> list[tuple[Any, str, bytes, dict]]:
+    """The stored versions of a base, newest first: (reads, digest, pickled config, choices); none if the file
+    is missing or damaged."""
     try:
         with open(_path(groups), "rb") as fh:
             data = fh.read()
@@ -72,20 +73,18 @@ def versions(groups: tuple[str, ...]) -> list[tuple[Any, str, Any, dict]]:
 
 
 def _whole(version: Any) -> bool:
-    from omegaconf import DictConfig
-
     if not (isinstance(version, tuple) and len(version) == 4):
         return False
-    reads, digest, cfg, choices = version
+    reads, digest, config, choices = version
     return (
         (reads is None or (isinstance(reads, tuple) and all(isinstance(r, str) for r in reads)))
         and isinstance(digest, str)
-        and isinstance(cfg, DictConfig)
+        and isinstance(config, bytes)
         and isinstance(choices, dict)
     )
 
 
-def store(groups: tuple[str, ...], version: tuple[Any, str, Any, dict], older: list) -> None:
+def store(groups: tuple[str, ...], version: tuple[Any, str, bytes, dict], older: list) -> None:
     """Keep `version` of a base first, before the `older` ones read with it (of other keys); a store that
     cannot be written is left as it is."""
     kept = [version, *(v for v in older if v[:2] != version[:2])][:KEEP_PER_BASE]

@@ -65,11 +65,12 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
                 cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
             else:  # a base composed for the first time pays nothing for keeping it
                 (cfg, choices), reads = hydra_compose(config_dir, groups), None
-            found = (reads, _digest(config_dir, reads, digests), cfg, choices)
+            # kept pickled, here and on disk: each call's copy is a load of it, a fifth of a deepcopy's time
+            pickled = pickle.dumps(cfg, protocol=pickle.HIGHEST_PROTOCOL)
+            found = (reads, _digest(config_dir, reads, digests), pickled, choices)
             base_store.store(name, found, stored)
-        reads, digest, cfg, choices = found
-        # kept pickled: each call's copy is a load of it, a fifth of a deepcopy's time (2 against 10 ms)
-        _bases[(name, reads, digest)] = kept = (pickle.dumps(cfg, protocol=pickle.HIGHEST_PROTOCOL), choices)
+        reads, digest, pickled, choices = found
+        _bases[(name, reads, digest)] = kept = (pickled, choices)
         if len(_bases) > SIZE:
             _bases.popitem(last=False)
     base, choices = kept
