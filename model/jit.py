@@ -58,6 +58,7 @@ import hashlib
 import logging
 import os
 import pickle
+from types import FunctionType
 
 try:
     import fcntl
@@ -254,6 +255,17 @@ def compile_lock():
     finally:
         if handle is not None:
             handle.close()  # closing releases the flock
+
+
+def variant(fn, name: str, **constants):
+    """fn compiled as a kernel under its own name, with `constants` set among its globals: one source, a
+    compiled function per set of constants (a pack's step, whether it derates), which numba files in its
+    cache by that name."""
+    namespace = dict(fn.__globals__, **constants)
+    made = FunctionType(fn.__code__, namespace, name, fn.__defaults__)
+    made.__qualname__ = name
+    made.__doc__ = fn.__doc__
+    return kernel(made)
 
 
 def first_call(dispatcher, *args):

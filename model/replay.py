@@ -9,14 +9,13 @@ hierarchical pack of its arrangement, each series group with its own voltage.
 from __future__ import annotations
 
 import functools
-import types
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import battery, thermal
 from .config import BatteryConfig
-from .jit import first_call, kernel
+from .jit import first_call, variant
 
 
 @dataclass(frozen=True)
@@ -82,8 +81,4 @@ def _steps(state, p, dt, w, current, track, thermal_p, pack_v, group_v, temps, s
 def _steps_for(lumped: bool, two_rc: bool):
     """_steps compiled for one kind of pack (as timeloop.loop_for: one source, a name per variant)."""
     name = "_steps" + ("_thermal" if lumped else "") + ("_2rc" if two_rc else "")
-    namespace = dict(_steps.__globals__, PACK_STEP=battery.pack_step_for(lumped, two_rc))
-    variant = types.FunctionType(_steps.__code__, namespace, name, _steps.__defaults__)
-    variant.__qualname__ = name
-    variant.__doc__ = _steps.__doc__
-    return kernel(variant)
+    return variant(_steps, name, PACK_STEP=battery.pack_step_for(lumped, two_rc))

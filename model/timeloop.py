@@ -31,7 +31,6 @@ import functools
 import logging
 import math
 import time
-import types
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
@@ -41,7 +40,7 @@ from . import balancing, battery, cycle, driveline, driver, lap_profile, motor, 
 from .battery import LIMIT_NONE, LIMIT_POWER, LIMIT_REGEN, LIMIT_TEMPERATURE
 from .config import Config
 from .configure import to_config
-from .jit import first_call, inline_kernel, kernel
+from .jit import first_call, inline_kernel, kernel, variant
 from .units import C_PER_AH
 
 log = logging.getLogger("model")
@@ -850,11 +849,7 @@ def loop_for(lumped: bool, two_rc: bool):
     name (numba files a cached function by its name).
     """
     name = "_loop" + ("_thermal" if lumped else "") + ("_2rc" if two_rc else "")
-    namespace = dict(_loop.__globals__, LUMPED=lumped, PACK_STEP=battery.pack_step_for(lumped, two_rc))
-    variant = types.FunctionType(_loop.__code__, namespace, name, _loop.__defaults__)
-    variant.__qualname__ = name
-    variant.__doc__ = _loop.__doc__
-    return kernel(variant)
+    return variant(_loop, name, LUMPED=lumped, PACK_STEP=battery.pack_step_for(lumped, two_rc))
 
 
 @dataclass(frozen=True)
