@@ -86,6 +86,20 @@ except StudyError as exc:
 except ConfigError as exc:
     sys.exit(f"Config error: {exc}")
 PLAN.on_error = lambda exc: sys.exit(f"Study error: {exc}")
+# Hydra composes a base in 0.3 to 0.5 s, and a fresh clone's first call of the whole paper composes
+# some 40 (conf/'s every study, not yet in the plan cache): they are composed first on the call's cores
+# (--cores) at once, and the studies planned from what they stored. Parsing needs the scenarios of the
+# studies that write files per point (their batches name their outputs, pipelines/rules/simulate.smk),
+# whatever the targets; the rest once the DAG's targets are known, and only for a call of the whole
+# paper (none given): a call with targets plans what they need, as they ask for it.
+CORES = max(1, min(workflow.cores or 1, os.cpu_count() or 1))
+if workflow.is_main_process:
+    PLAN.compose_bases(CORES, studies=PLAN.file_studies(), points=False)
+    PLAN.before_planning = lambda: (
+        False
+        if workflow.dag_settings is None  # still parsing
+        else workflow.dag_settings.targets or PLAN.compose_bases(CORES)
+    )
 # Every job's numpy without the SIMD targets of conf/repro.yaml (numpy_disabled_simd): the same kernels,
 # so the same fits, on every x86-64 CPU (pipelines/core/numerics.py). The jobs inherit this environment.
 try:

@@ -33,9 +33,17 @@ MAGIC = b"ebaja-base-store-1\n"
 _SHAPERS = ("config.py", "schema.py", "composition.py", "base_store.py")
 
 
-@functools.cache
+# The folder another process reads from, in a process that composes for it (composition.compose_bases).
+GIVEN_FOLDER: str | None = None
+
+
 def folder() -> str:
     """This version's folder of the store."""
+    return GIVEN_FOLDER or _folder()
+
+
+@functools.cache
+def _folder() -> str:
     import hydra
     import omegaconf
     import yaml

@@ -82,6 +82,58 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
     return cfg, dict(choices)
 
 
+def compose_bases(config_dir: str, bases: list[list[str]], workers: int) -> int:
+    """Compose the bases (each a list of group overrides) that no process has kept or stored, in up to
+    `workers` processes of their own at once; each stores what it composed (model/base_store.py), where
+    this process's compose then finds it. A fresh clone's first plan of the paper composes some 40 bases,
+    0.3 to 0.5 s of Hydra each, on every core instead of one. A base that fails to compose is left to
+    the caller's own compose, which raises as Hydra does. Returns how many processes were started."""
+    if _has_link(config_dir):
+        return 0  # a tree Hydra composes whole, every call
+    missing = []
+    digests: dict = {}
+    for groups in dict.fromkeys(tuple(b) for b in bases):
+        split = _split(config_dir, list(groups))
+        if split is None or split[1]:
+            continue  # not a base this module keeps (Hydra composes such a call whole, every time)
+        stored = base_store.versions(groups)
+        if _kept(config_dir, groups, digests) is None and not any(
+            v[1] == _digest(config_dir, v[0], digests) for v in stored
+        ):
+            missing.append(list(groups))
+    count = min(workers, len(missing))
+    if count < 2:
+        return 0  # one base, or one core: composed where it is asked for, as before
+    import json
+    import subprocess
+    import sys
+
+    shares = [missing[i::count] for i in range(count)]
+    start = "from model.composition import compose_given; compose_given()"
+    procs = [subprocess.Popen([sys.executable, "-c", start], stdin=subprocess.PIPE) for _ in shares]
+    for proc, share in zip(procs, shares, strict=True):
+        proc.stdin.write(json.dumps([config_dir, share, base_store.folder()]).encode())
+        proc.stdin.close()
+    for proc in procs:
+        proc.wait()
+    return count
+
+
+def compose_given() -> None:
+    """A process of compose_bases: composes each base of the ``[config_dir, bases, store folder]`` on its
+    stdin into that folder; a base that raises is left to the process that asked, which raises as Hydra does."""
+    import json
+    import sys
+
+    config_dir, bases, folder = json.loads(sys.stdin.read())
+    base_store.GIVEN_FOLDER = folder
+    for groups in bases:
+        try:
+            compose(config_dir, groups)
+        except Exception:  # the asking process composes it again, and its error names it
+            continue
+
+
 def _kept(config_dir: str, groups: tuple[str, ...], digests: dict):
     """The kept base of these group overrides whose files have the bytes they had, or None."""
     for key in reversed(_bases):

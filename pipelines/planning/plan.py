@@ -427,6 +427,9 @@ class Plan:
         # What a StudyError met while planning does (the Snakefile exits with it: Snakemake would
         # otherwise wrap it in a traceback of the rule's params function).
         self.on_error: Callable[[StudyError], None] | None = None
+        # called before this process first composes to plan a study, until it returns anything but False
+        # (the Snakefile's compose_bases of a call of the whole paper, which must wait for the DAG's targets)
+        self.before_planning: Callable[[], Any] | None = None
         # The plan files shared with the jobs' own Snakemake processes (set by the Snakefile; see Handoff).
         self.handoff: Handoff | None = None
         # The last call's plans, reused while their files are unchanged (main process; pipelines/planning/cache.py).
@@ -526,6 +529,32 @@ class Plan:
             self.on_error(exc)
         raise exc
 
+    def compose_bases(self, workers: int, studies: list[str] | None = None, points: bool = True) -> int:
+        """Compose the bases that planning these studies (default: all) will ask for, in up to `workers`
+        processes at once (model.composition.compose_bases), and the study's planning then takes them from
+        the store: each study's scenario, and with `points` the bases of its points. Only studies with no
+        plan in the cache and none handed over: on a fresh clone, the whole paper's some 40 bases, 0.3 to
+        0.5 s of Hydra each, one after another on one core. Returns how many processes composed."""
+        bases: list[list[str]] = []
+        for name in self.studies if studies is None else studies:
+            s = self.studies[name]
+            if self._handed_plan(name) is not None or self._cached_plan(name) is not None:
+                continue
+            bases.append([f"scenario={s.scenario}"])
+            try:
+                bases += [list(self._resolver.base(s, p)) for p in s.points] if points else []
+            except StudyError:
+                continue  # refused with its message when the study is planned
+        if not bases:
+            return 0  # every plan kept: a call that plans nothing imports none of Hydra
+        from model.composition import compose_bases
+
+        return compose_bases(self.conf_dir, bases, workers)
+
+    def _before_composing(self) -> None:
+        if self.before_planning is not None and self.before_planning() is not False:
+            self.before_planning = None
+
     def _handed_plan(self, study: str) -> dict[str, Any] | None:
         """The main process's plan of the study, in a job's process that has it (Handoff); else None."""
         if self.handoff is None:
@@ -578,6 +607,7 @@ class Plan:
         overrides = (f"scenario={s.scenario}",)
 
         def compute() -> list[float]:
+            self._before_composing()
             try:
                 base = self._resolver.composed(overrides)
             except Exception as exc:
@@ -662,6 +692,7 @@ class Plan:
 
     def _plan(self, s: Study) -> StudyPlan:
         """Compose and check every point of a study (and keep the plan in the cache, if there is one)."""
+        self._before_composing()
         try:
             resolved = {p.id: self._resolver.resolve(s, p) for p in s.points}
         except StudyError as exc:

@@ -479,6 +479,10 @@ class Resolver:
         self._fills.setdefault(overrides, scalars)
         return overrides, scalars
 
+    def base(self, study: Study, point: Point) -> tuple[str, ...]:
+        """The Hydra overrides of a point's base (its scenario and group choices), composing nothing."""
+        return self._split(study, point)[0]
+
     def _composed_base(self, study: Study, overrides: tuple[str, ...]):
         try:
             return self.composed(overrides)

@@ -98,13 +98,36 @@ def test_the_store_has_a_folder_per_version_of_the_schemas_code(tmp_path, monkey
     for name in base_store._SHAPERS:
         shutil.copy(os.path.join(cache_folders.MODEL_DIR, name), model / name)
     monkeypatch.setattr(cache_folders, "MODEL_DIR", str(model))
-    base_store.folder.cache_clear()
+    base_store._folder.cache_clear()
     try:
         first = base_store.folder()
-        base_store.folder.cache_clear()
+        base_store._folder.cache_clear()
         (model / "config.py").write_text((model / "config.py").read_text() + "\n# an edit\n")
         second = base_store.folder()
     finally:
-        base_store.folder.cache_clear()
+        base_store._folder.cache_clear()
     assert first != second
     assert os.path.dirname(first) == os.path.dirname(second) == str(model / "__pycache__" / "composed")
+
+
+def test_bases_composed_in_other_processes_are_taken_from_the_store_as_hydra_composes_them(store):
+    bases = [OVERRIDES, ["scenario=hill_climb"], OVERRIDES]
+    assert composition.compose_bases(CONF, bases, workers=2) == 2  # one process per base not stored
+    asked = [[*overrides, "vehicle.mass_kg=285"] for overrides in (OVERRIDES, ["scenario=hill_climb"])]
+    composed = [compose(overrides) for overrides in asked]
+    assert store == []  # this process composed none of them
+    for cfg, overrides in zip(composed, asked, strict=True):
+        assert nodes(cfg) == nodes(composition.hydra_compose(CONF, overrides)[0])
+
+
+def test_only_bases_no_process_stored_are_composed_in_other_processes(store):
+    compose(OVERRIDES)
+    assert composition.compose_bases(CONF, [OVERRIDES, ["scenario=hill_climb"]], workers=2) == 0  # one is left
+    assert composition.compose_bases(CONF, [["scenario=lap"], ["scenario=hill_climb"]], workers=1) == 0  # one core
+
+
+def test_a_base_that_fails_in_another_process_raises_in_the_process_that_asked(store):
+    composition.compose_bases(CONF, [["motor=no_such_motor"], ["scenario=hill_climb"]], workers=2)
+    with pytest.raises(Exception, match="no_such_motor"):
+        compose(["motor=no_such_motor"])
+    assert os.listdir(base_store.folder())  # what composed was stored

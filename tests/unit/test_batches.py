@@ -284,3 +284,29 @@ def test_a_changed_batch_names_the_points_added_since_its_outputs(tmp_path):
     recorded = {bid: batches.read_recorded(str(tmp_path / "b.parquet"))}
     line = batches.changes(s, groups, {bid: "d2"}, {}, "code", recorded)
     assert line == "study grid: 1 of 1 batches rerun, changed since their outputs: 1 point(s) added, 0 dropped"
+
+
+def test_composing_first_asks_for_the_scenario_and_each_point_base_of_the_studies_not_planned(tmp_path, monkeypatch):
+    from model import composition
+
+    conf = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), conf)
+    the_plan = plan.Plan.load(str(conf))
+    asked = []
+    monkeypatch.setattr(composition, "compose_bases", lambda conf_dir, bases, workers: asked.append(bases) or 0)
+    the_plan.compose_bases(2, studies=["acceleration_surfaces"])
+    the_plan.compose_bases(2, studies=["acceleration_surfaces"], points=False)
+    surfaces = ["paper", "dry_asphalt", "wet_asphalt", "dry_dirt", "loose_gravel", "sand", "mud", "snow", "ice"]
+    assert asked[0] == [["scenario=acceleration"]] + [["scenario=acceleration", f"surface={s}"] for s in surfaces]
+    assert asked[1] == [["scenario=acceleration"]]
+
+
+def test_the_hook_before_planning_is_asked_again_until_it_answers_anything_but_false(tmp_path):
+    conf = tmp_path / "conf"
+    shutil.copytree(os.path.join(ROOT, "conf"), conf)
+    the_plan = plan.Plan.load(str(conf))
+    answers = [False, None]
+    the_plan.before_planning = lambda: answers.pop(0)
+    the_plan.batch_digest("vehicle_mass", "all")  # its scenario's timing, then its points: asked twice
+    the_plan.batch_digest("gear_ratio", "all")  # answered: not asked again
+    assert answers == [] and the_plan.before_planning is None
