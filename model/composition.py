@@ -110,10 +110,15 @@ def compose_bases(config_dir: str, bases: list[list[str]], workers: int) -> int:
 
     shares = [missing[i::count] for i in range(count)]
     start = "from model.composition import compose_given; compose_given()"
-    procs = [subprocess.Popen([sys.executable, "-c", start], stdin=subprocess.PIPE) for _ in shares]
+    # run from the folder that holds this model package, so that each process imports this one
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    procs = [subprocess.Popen([sys.executable, "-c", start], stdin=subprocess.PIPE, cwd=here) for _ in shares]
     for proc, share in zip(procs, shares, strict=True):
-        proc.stdin.write(json.dumps([config_dir, share, base_store.folder()]).encode())
-        proc.stdin.close()
+        try:
+            proc.stdin.write(json.dumps([config_dir, share, base_store.folder()]).encode())
+            proc.stdin.close()
+        except OSError:  # a process that could not start composing: this one composes its share
+            pass
     for proc in procs:
         proc.wait()
     return count
