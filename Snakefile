@@ -92,7 +92,8 @@ PLAN.on_error = lambda exc: sys.exit(f"Study error: {exc}")
 # studies that write files per point (their batches name their outputs, pipelines/rules/simulate.smk),
 # whatever the targets; the rest once the DAG's targets are known, and only for a call of the whole
 # paper (none given): a call with targets plans what they need, as they ask for it.
-CORES = max(1, min(workflow.cores or 1, os.cpu_count() or 1))
+# (resource_settings.cores: None where no --cores is given, as on a cluster; workflow.cores would raise)
+CORES = max(1, min(getattr(workflow.resource_settings, "cores", None) or 1, os.cpu_count() or 1))
 if workflow.is_main_process:
     PLAN.compose_bases(CORES, studies=PLAN.file_studies(), points=False)
     PLAN.before_planning = lambda: (
