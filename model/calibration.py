@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
-from .jit import kernel
+from .jit import first_call, kernel
 from .measured import MeasuredTest
 from .schema import ConfigError
 
@@ -115,7 +115,7 @@ def rc_voltage(t, i, r1, tau, v0=0.0):
     a = np.exp(-np.diff(t) / tau)
     v = np.empty(t.size)
     v[0] = v0
-    _recur(v, a, r1 * i[1:] * (1.0 - a))
+    first_call(_recur, v, a, r1 * i[1:] * (1.0 - a))  # compiled once per machine (model/jit.py)
     return v
 
 
