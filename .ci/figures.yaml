@@ -1,16 +1,16 @@
 # The figures of the last recorded run of .ci/run, which wrote this file (commit it after a CI run); the manual's
 # page "Measured by CI" (measured.md, made by docs/hooks.py) is built from it. Times in seconds, wall clock.
 recorded_by: .ci/run
-commit: e15b926
+commit: 155ccd4
 date: 2026-12-25
 machine: 2 cores, Python 3.11.7
-environment_s: 55
-tests_s: 190
+environment_s: 88
+tests_s: 267
 tests_passed: 1440
 tests_skipped: 2
 tests_unit: 1396
-reproducibility_check_s: 265
-cluster_step_s: 834
+reproducibility_check_s: 329
+cluster_step_s: 889
 cluster_tests_passed: 2
-total_s: 1537
+total_s: 1856
 notes: {}
