@@ -59,7 +59,7 @@ def compose(config_dir: str, overrides: list[str]) -> tuple[DictConfig, dict[str
     kept = _kept(config_dir, name, digests)
     if kept is None:
         stored = base_store.versions(name)  # what other processes composed (model/base_store.py)
-        found = next((v for v in stored if v[1] == _digest(config_dir, v[0], digests)), None)
+        found = _current(config_dir, stored, digests)
         if found is None:
             if stored or any(key[0] == name for key in _bases):  # composed before, on another tree: key it by its reads
                 cfg, choices, reads = _hydra_compose_reading(config_dir, groups)
@@ -96,9 +96,9 @@ def compose_bases(config_dir: str, bases: list[list[str]], workers: int) -> int:
         split = _split(config_dir, list(groups))
         if split is None or split[1]:
             continue  # not a base this module keeps (Hydra composes such a call whole, every time)
-        stored = base_store.versions(groups)
-        if _kept(config_dir, groups, digests) is None and not any(
-            v[1] == _digest(config_dir, v[0], digests) for v in stored
+        if (
+            _kept(config_dir, groups, digests) is None
+            and _current(config_dir, base_store.versions(groups), digests) is None
         ):
             missing.append(list(groups))
     count = min(workers, len(missing))
@@ -137,6 +137,11 @@ def compose_given() -> None:
             compose(config_dir, groups)
         except Exception:  # the asking process composes it again, and its error names it
             continue
+
+
+def _current(config_dir: str, stored: list, digests: dict):
+    """The stored version whose files have, in this tree, the bytes it was keyed by; or None."""
+    return next((v for v in stored if v[1] == _digest(config_dir, v[0], digests)), None)
 
 
 def _kept(config_dir: str, groups: tuple[str, ...], digests: dict):
