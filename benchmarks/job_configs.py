@@ -38,7 +38,7 @@ for b in p.batches(study):
 STEPS = r"""
 import os, sys, time
 from model.configure import Validated, from_plan, to_config
-from pipelines.jobs.simulate_batch import resolve_batch
+from pipelines.jobs.batch_configs import resolve_batch
 from pipelines.planning import plan
 from pipelines.studies.reader import read_study
 from pipelines.studies.study import Resolver

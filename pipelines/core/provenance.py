@@ -89,12 +89,21 @@ def _imports(path: str, root: str) -> tuple[str, ...]:
     return tuple(names)
 
 
+# Modules that only build the configs a job runs, checked against its batch's digest, which names the configs
+# the main process planned: what they compute is in that digest, so neither they nor the code only they import
+# are in the job's code digest (a planner edit that moves no config reruns nothing; one that moves a config
+# moves the digest). Relative to the project's root.
+CONFIG_BUILDERS = ("pipelines/jobs/batch_configs.py",)
+
+
 def imported_sources(script: str, root: str = ROOT) -> list[str]:
-    """A script and every source file of model/ and pipelines/ it imports, directly or not, sorted.
+    """A script and every source file of model/ and pipelines/ it imports, directly or not, sorted; not the
+    CONFIG_BUILDERS nor what is imported through them alone.
 
     Read from the import statements (not by running them), so it costs a parse
     of each file, and an import inside a function counts as much as one at the top.
     """
+    builders = {os.path.join(os.path.abspath(root), *b.split("/")) for b in CONFIG_BUILDERS}
     seen, todo = set(), [os.path.abspath(script)]
     while todo:
         path = todo.pop()
@@ -102,7 +111,7 @@ def imported_sources(script: str, root: str = ROOT) -> list[str]:
             continue
         seen.add(path)
         for name in _imports(path, root):
-            todo += [f for f in _module_files(name, root) if f not in seen]
+            todo += [f for f in _module_files(name, root) if f not in seen and f not in builders]
     return sorted(seen)
 
 

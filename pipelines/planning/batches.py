@@ -32,16 +32,11 @@ import os
 from dataclasses import dataclass
 from typing import Any
 
+from pipelines.core.batch_file import META_BASES, META_CODE, META_DIGEST, RANGE_TO_CUTOFF
 from pipelines.studies.study import Study
 
 BATCH_DIR = "batches"
-# A run that reached the pack's cut-off measures the range: simulate_batch.point_summary's figure, after the model's.
-RANGE_TO_CUTOFF = "range_to_cutoff_km"
 ALL = "all"  # the one batch of a study whose prefix length is 0
-# The Parquet metadata keys of a batch file (besides provenance).
-META_DIGEST = "sweep.digest"
-META_CODE = "sweep.code_digest"  # the batch job's code digest (pipelines/provenance.code_digest)
-META_BASES = "sweep.bases"
 
 
 def prefix_bits(n_points: int, batch_size: int) -> int:

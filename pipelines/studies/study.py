@@ -43,6 +43,7 @@ from typing import Any
 
 from omegaconf import OmegaConf
 
+from pipelines.core.batch_file import flatten  # noqa: F401  (a config as dotted keys: the planner's too)
 from pipelines.core.paths import ROOT
 from pipelines.schemas.study import GRID_MODES, OUTPUTS  # noqa: F401  (OUTPUTS: what a study writes per point)
 
@@ -367,31 +368,6 @@ class Resolved:
     def handed(self) -> dict[str, Any]:
         """The point as its plan file hands it to its job (model.configure.from_plan rebuilds it)."""
         return {"base": self.base, "on_base": self.on_base, "set": [list(kv) for kv in self.values]}
-
-
-def axis_values(point: Point, config: Any, is_group: Callable[[str], bool]) -> dict[str, Any]:
-    """A point's axis columns, from the config that ran: a key's value as the config holds it (6.0 of a
-    float key written 6 in the study file); a group's option (``surface: dry_dirt``), which chose its file."""
-    out = {}
-    for key, value in point.values.items():
-        if not is_group(key):
-            value = config
-            for part in key.split("."):
-                value = getattr(value, part)
-        out[key] = value
-    return out
-
-
-def flatten(obj: Any, prefix: str = "") -> dict[str, Any]:
-    """A config dataclass as {dotted key: value}, lists kept whole (what a study axis or a diff names)."""
-    out: dict[str, Any] = {}
-    for f in dataclasses.fields(obj):
-        value = getattr(obj, f.name)
-        if dataclasses.is_dataclass(value):
-            out.update(flatten(value, f"{prefix}{f.name}."))
-        else:
-            out[f"{prefix}{f.name}"] = value
-    return out
 
 
 def _digest(items: Any) -> str:

@@ -59,7 +59,7 @@ def test_a_rule_scripts_sources_are_the_script_and_the_project_code_it_imports()
     assert {
         "pipelines/scripts/simulate_batch.py",
         "pipelines/jobs/simulate_batch.py",
-        "pipelines/studies/study.py",
+        "pipelines/core/batch_file.py",
         "model/__init__.py",
         "model/timeloop.py",
     } <= simulate
@@ -83,7 +83,10 @@ def test_a_simulation_reruns_for_neither_planner_nor_report_decision_or_command_
         for p in simulate
         if p.startswith(
             (
-                "pipelines/planning/plan.py",
+                "pipelines/planning/",
+                "pipelines/studies/",
+                "pipelines/schemas/",
+                "pipelines/jobs/batch_configs.py",
                 "pipelines/reporting/",
                 "pipelines/analysis/",
                 "pipelines/schemas/decision.py",
@@ -96,6 +99,24 @@ def test_a_simulation_reruns_for_neither_planner_nor_report_decision_or_command_
         )
     ]
     assert not elsewhere, f"the simulations' code digest follows {elsewhere}: an edit there would rerun them all"
+
+
+def test_a_config_builder_and_what_only_it_imports_are_outside_the_code_digest(tmp_path, monkeypatch):
+    script = _tree(tmp_path)
+    (tmp_path / "pipelines" / "builder.py").write_text("from pipelines import other, late\n")
+    script.write_text("import numpy\nfrom pipelines import lib, builder\n")
+    monkeypatch.setattr(provenance, "CONFIG_BUILDERS", ("pipelines/builder.py",))
+    sources = {
+        p.relative_to(tmp_path).as_posix()
+        for p in map(__import__("pathlib").Path, provenance.imported_sources(str(script), str(tmp_path)))
+    }
+    # late.py: also imported by lib.py, through helper.py, so still followed
+    assert "pipelines/builder.py" not in sources and "pipelines/other.py" not in sources
+    assert "pipelines/late.py" in sources
+    before = provenance.code_digest(str(script), str(tmp_path))
+    (tmp_path / "pipelines" / "builder.py").write_text("from pipelines import other, late  # edited\n")
+    (tmp_path / "pipelines" / "other.py").write_text("Y = 2\n")
+    assert provenance.code_digest(str(script), str(tmp_path)) == before
 
 
 def _tree(tmp_path):
