@@ -10,10 +10,10 @@ Prints, as medians of ``--repeats`` calls, wall and user CPU time with the load 
   not touched): a ``-n`` to fill the plan cache, then one value added to the study's first axis, then ``-n``
   again, timed; beside it the studies the call composed again (the plan files it rewrote,
   pipelines/planning/cache.py), which should be that study alone;
-* whether a planner or a report edit plans any simulation: on a copy of model/ and pipelines/, a message of
-  pipelines/planning/plan.py and of pipelines/reporting/report.py edited, the batch jobs' code digest (their
-  rerun trigger, the Snakefile's CODE["simulate_batch"]) compared; and the simulation jobs of this
-  checkout's ``-n`` counted (none when the paper is built).
+* whether a planner or a report edit plans any simulation: on a copy of model/ and pipelines/, each module
+  of PLANNER_AND_REPORT edited in turn, the batch jobs' code digest (their rerun trigger, the Snakefile's
+  CODE["simulate_batch"]) compared; and the simulation jobs of this checkout's ``-n`` counted (none when the
+  paper is built).
 
 The machine may be shared: a figure measured under load is slower than the machine's own, so the load
 average is printed beside each.
@@ -104,6 +104,21 @@ def edit_case(repeats: int, study: str) -> None:
     print(f"{'':36s} studies composed again: {composed} (expected: {study} only)")
 
 
+# Code that plans the simulations or reports them, not code they run (pipelines/core/provenance.py, CONFIG_BUILDERS).
+PLANNER_AND_REPORT = (
+    "pipelines/planning/plan.py",
+    "pipelines/planning/batches.py",
+    "pipelines/planning/handoff.py",
+    "pipelines/studies/study.py",
+    "pipelines/studies/reader.py",
+    "pipelines/studies/designs.py",
+    "pipelines/schemas/study.py",
+    "pipelines/schemas/settings.py",
+    "pipelines/jobs/batch_configs.py",
+    "pipelines/reporting/report.py",
+)
+
+
 def code_edit_case() -> None:
     """Whether an edit of a planner or report message moves the batch jobs' code digest (their rerun trigger)."""
     sys.path.insert(0, ROOT)
@@ -114,14 +129,15 @@ def code_edit_case() -> None:
             shutil.copytree(os.path.join(ROOT, package), os.path.join(tmp, package))
         script = os.path.join(tmp, "pipelines", "scripts", "simulate_batch.py")
         before = code_digest(script, tmp)
-        for source in ("pipelines/planning/plan.py", "pipelines/reporting/report.py"):
-            path = os.path.join(tmp, source)
-            with open(path) as fh:
-                text = fh.read()
-            with open(path, "w") as fh:
-                fh.write(text.replace("expected one of", "expected one among", 1))
+        for source in PLANNER_AND_REPORT:
+            with open(os.path.join(tmp, source), "a") as fh:
+                fh.write("# an edit\n")  # any byte counts: the digest is of the files' contents
             moved = code_digest(script, tmp) != before
-            print(f"{'edit of ' + source:36s} simulations rerun: {'yes' if moved else 'none'} (target: none)")
+            print(f"{'edit of ' + source:44s} simulations rerun: {'yes' if moved else 'none'} (target: none)")
+        with open(os.path.join(tmp, "model", "vehicle.py"), "a") as fh:  # the control: code the simulations run
+            fh.write("# an edit\n")
+        moved = code_digest(script, tmp) != before
+        print(f"{'edit of model/vehicle.py':44s} simulations rerun: {'yes' if moved else 'none'} (target: yes)")
 
 
 def main() -> int:
