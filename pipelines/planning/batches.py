@@ -162,6 +162,61 @@ def read_recorded(path: str) -> Recorded | None:
         return None
 
 
+class Footers:
+    """read_recorded, kept across calls for the batch files found up to date: by each file's size and modification
+    time, and the digest and code it was planned with, in a JSON file (`record`; None: nothing kept). A call reads
+    the footers of the files written since, and of the batches whose digest or code moved, only: every call
+    compares every batch of the paper, and reading 30 footers costs more than the rest of a no-op's planning."""
+
+    def __init__(self, record: str | None):
+        self.record = record
+        self._seen: dict[str, list[Any]] | None = None
+        self._dirty = False
+
+    def _load(self) -> dict[str, list[Any]]:
+        if self._seen is None:
+            self._seen = {}
+            if self.record is not None:
+                try:
+                    with open(self.record) as fh:
+                        seen = json.load(fh)
+                    self._seen = seen if isinstance(seen, dict) else {}
+                except (OSError, ValueError):
+                    pass  # none yet, or damaged: every footer is read
+        return self._seen
+
+    def recorded(self, path: str, digest: str, code_digest: str) -> Recorded | None:
+        """The batch file's footer, as read_recorded; for a file unchanged since a call found it planned with this
+        `digest` and `code_digest`, that footer (its bases and points unread: an up-to-date batch needs none)."""
+        try:
+            st = os.stat(path)
+        except OSError:
+            return None
+        mark = [st.st_size, st.st_mtime_ns, digest, code_digest]
+        seen = self._load()
+        if seen.get(path) == mark:
+            return Recorded(path, digest, {}, code_digest)
+        rec = read_recorded(path)
+        if rec is not None and rec.digest == digest and rec.code_digest in (None, code_digest):
+            seen[path], self._dirty = mark, True
+        return rec
+
+    def save(self) -> None:
+        """Write the record (whole, by a rename) if a footer was added; a record not written costs only a read."""
+        from model.io import atomic_path
+
+        if self.record is None or not self._dirty:
+            return
+        kept = {p: m for p, m in self._load().items() if os.path.isfile(p)}
+        try:
+            os.makedirs(os.path.dirname(self.record) or ".", exist_ok=True)
+            with atomic_path(self.record) as tmp, open(tmp, "w") as fh:
+                json.dump(kept, fh, sort_keys=True)
+            self._dirty = False
+        except OSError:
+            pass
+
+
 def _show(value: Any) -> str:
     text = json.dumps(value) if not isinstance(value, str) else value
     return text if len(text) <= 40 else text[:37] + "..."

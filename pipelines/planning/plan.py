@@ -116,6 +116,8 @@ class DamagedOutput(RuntimeError):
 # Where the last check keeps the outputs it found readable, by size and modification time: the next call reads
 # only what changed since (a cut file has another size; a file written again, another time).
 READABLE_OUTPUTS = os.path.join(".cache", "ebaja-plan", "readable-outputs.json")
+# Beside the plan cache: the batch files' footers found up to date (batches.Footers).
+BATCH_FOOTERS = "batch-footers.json"
 
 
 def _readable_record(path: str | None) -> dict[str, list[int]]:
@@ -441,8 +443,11 @@ class Plan:
         self._point_cost_s: dict[str, float] = {}  # a point's estimated CPU time, per study (batches)
         self._resources: dict[str, dict[str, dict[str, int]]] = {}  # study -> batch -> its job's request
         self._planned: dict[str, StudyPlan] = {}
+        self._footer_record: batches.Footers | None = None
         # conf/decision/*.yaml (pipelines/analysis/decision.py), set by load
         self.decisions: dict[str, Any] = {}
+        # conf/repro.yaml's baseline_studies (every study if it names none), set by load
+        self.baseline_studies: list[str] = []
         # conf/repro.yaml's numpy_disabled_simd, set by load: the Snakefile holds every job's numpy to it
         self.numpy_disabled_simd: list[str] = []
 
@@ -502,10 +507,28 @@ class Plan:
                 if f.endswith(".yaml") and os.path.relpath(f, conf_dir).split(os.sep)[0] not in ("study", "decision")
             ]
             memo("checked", "scenarios", groups, lambda: check_scenarios(conf_dir) or True)
-        from pipelines.schemas.decision import load_decisions
+        from pipelines.repro.baseline import checked_baseline_studies
+        from pipelines.schemas.decision import DECISION_DIR, load_decisions
 
-        decisions = load_decisions(conf_dir, studies)
+        # checked against the studies they name, so kept while those files are unchanged too
+        decision_dir = os.path.join(conf_dir, DECISION_DIR)
+        decisions = memo(
+            "decisions",
+            "files",
+            [
+                os.path.abspath(decision_dir) + os.sep,
+                *(os.path.abspath(os.path.join(decision_dir, f"{n}.yaml")) for n in available(conf_dir, DECISION_DIR)),
+                *(os.path.abspath(s.path) for s in studies.values()),
+                *around,
+            ],
+            lambda: load_decisions(conf_dir, studies),
+        )
         check_cross_files(conf_dir, studies, typed["repro.yaml"], typed["report.yaml"], decisions)
+        repro_path = os.path.join(conf_dir, "repro.yaml")
+        try:
+            baseline_studies = checked_baseline_studies(typed["repro.yaml"].baseline_studies, repro_path)
+        except ValueError as exc:
+            raise ConfigError(str(exc)) from None
         for name, table in published.get("tables", {}).items():
             if table["study"] not in studies:
                 raise StudyError(
@@ -518,6 +541,7 @@ class Plan:
                 )
         plan = cls(conf_dir, studies, published, report, sweep)
         plan.decisions = decisions
+        plan.baseline_studies = list(studies) if baseline_studies is None else baseline_studies
         plan.numpy_disabled_simd = list(typed["repro.yaml"].numpy_disabled_simd)
         plan.cache = cache
         return plan
@@ -684,11 +708,22 @@ class Plan:
                     reused=cached is not None,
                 )
             if self.code_digest is not None and (self.handoff is None or self.handoff.write):
-                recorded = {b: batches.read_recorded(batches.batch_path(study, b)) for b in groups}
+                footers = self._footers()
+                recorded = {
+                    b: footers.recorded(batches.batch_path(study, b), digests[b], self.code_digest) for b in groups
+                }
+                footers.save()
                 line = batches.changes(s, groups, digests, self._planned[study].bases, self.code_digest, recorded)
                 if line:
                     print(line, file=sys.stderr)
         return self._planned[study]
+
+    def _footers(self) -> batches.Footers:
+        """The batch files' footers, kept beside the plan cache (none kept without one)."""
+        if self._footer_record is None:
+            folder = self.cache.folder if self.cache is not None else None
+            self._footer_record = batches.Footers(folder and os.path.join(folder, BATCH_FOOTERS))
+        return self._footer_record
 
     def _plan(self, s: Study) -> StudyPlan:
         """Compose and check every point of a study (and keep the plan in the cache, if there is one)."""

@@ -15,13 +15,18 @@ from model.schema import load_yaml
 from pipelines.core.names import NAME as STUDY_NAME
 from pipelines.schemas.settings import ReproSettings
 
-__all__ = ["read_baseline_studies", "write_baseline_studies"]
+__all__ = ["checked_baseline_studies", "read_baseline_studies", "write_baseline_studies"]
 
 
 def read_baseline_studies(conf_dir: str) -> list[str] | None:
     """The studies the baseline covers (conf/repro.yaml, baseline_studies); None if the key is absent (all)."""
     path = os.path.join(conf_dir, "repro.yaml")
     value = load_yaml(path, ReproSettings, shown=path).baseline_studies if os.path.exists(path) else None
+    return checked_baseline_studies(value, path)
+
+
+def checked_baseline_studies(value: object, path: str) -> list[str] | None:
+    """conf/repro.yaml's baseline_studies as read (`value`), checked: a list of study names, or None (all)."""
     if value is None:
         return None
     if not isinstance(value, list) or not all(isinstance(s, str) and STUDY_NAME.fullmatch(s) for s in value):

@@ -8,14 +8,11 @@
 
 from pipelines.core.handed import hand_over  # noqa: E402
 from pipelines.core.paths import TYRE_FIGURE, decision_files  # noqa: E402
-from pipelines.repro.baseline import read_baseline_studies  # noqa: E402
 from pipelines.reporting.report import USER_STUDIES, study_caption, study_info, table_title  # noqa: E402
 
 # The studies the committed baseline covers (conf/repro.yaml; absent: every study): README.md
 # has a section for each; the others are in report/user_studies.md, which the check does not compare.
-BASELINE_STUDIES = read_baseline_studies(CONF)
-if BASELINE_STUDIES is None:
-    BASELINE_STUDIES = list(PLAN.studies)
+BASELINE_STUDIES = PLAN.baseline_studies
 STUDY_CATEGORY = lambda w: "3. Studies (baseline)" if w.study in BASELINE_STUDIES else "4. Studies outside the baseline"
 
 

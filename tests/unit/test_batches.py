@@ -310,3 +310,41 @@ def test_the_hook_before_planning_is_asked_again_until_it_answers_anything_but_f
     the_plan.batch_digest("vehicle_mass", "all")  # its scenario's timing, then its points: asked twice
     the_plan.batch_digest("gear_ratio", "all")  # answered: not asked again
     assert answers == [] and the_plan.before_planning is None
+
+
+def test_a_footer_found_up_to_date_is_not_read_again_until_its_file_changes(tmp_path, monkeypatch):
+    record, path = str(tmp_path / "footers.json"), str(tmp_path / "b.parquet")
+    _batch_file(path, "d1", [("p", "c")])
+    first = batches.Footers(record)
+    assert first.recorded(path, "d1", "code").digest == "d1"
+    first.save()
+    read = batches.read_recorded
+    monkeypatch.setattr(batches, "read_recorded", lambda p: pytest.fail("read a footer kept unchanged"))
+    kept = batches.Footers(record).recorded(path, "d1", "code")
+    assert (kept.digest, kept.code_digest) == ("d1", "code")
+    monkeypatch.setattr(batches, "read_recorded", read)
+    _batch_file(path, "d2", [("p", "c")])  # written again: another size or time
+    os.utime(path, ns=(1, 1))
+    assert batches.Footers(record).recorded(path, "d2", "code").digest == "d2"
+
+
+def test_a_footer_planned_with_another_digest_or_code_is_read_whole(tmp_path, monkeypatch):
+    record, path = str(tmp_path / "footers.json"), str(tmp_path / "b.parquet")
+    _batch_file(path, "d1", [("p", "c")])
+    footers = batches.Footers(record)
+    footers.recorded(path, "d1", "code")
+    footers.save()
+    calls = []
+    read = batches.read_recorded
+    monkeypatch.setattr(batches, "read_recorded", lambda p: calls.append(p) or read(p))
+    assert batches.Footers(record).recorded(path, "d2", "code").points == {"p": "c"}  # the points, to name them
+    assert batches.Footers(record).recorded(path, "d1", "other-code").code_digest == "code"
+    assert calls == [path, path]
+
+
+def test_a_damaged_footer_record_reads_every_footer(tmp_path):
+    record, path = tmp_path / "footers.json", str(tmp_path / "b.parquet")
+    _batch_file(path, "d1", [("p", "c")])
+    record.write_text("{not json")
+    assert batches.Footers(str(record)).recorded(path, "d1", "code").digest == "d1"
+    assert batches.Footers(str(record)).recorded(str(tmp_path / "absent.parquet"), "d1", "code") is None

@@ -256,3 +256,39 @@ def test_the_measurement_plan_is_planned_again_when_a_validation_file_is_added(c
         out.write(fh.read())
     again = plan.measurement_plan(conf, plan_cache.PlanCache(conf, folder, key="key"))
     assert set(again["validations"]) - set(first["validations"]) == {"cell_1c_again"}
+
+
+def test_the_decisions_read_back_equal_a_fresh_read_and_an_edit_is_read_again(conf, folder, monkeypatch):
+    from pipelines.schemas import decision
+
+    first, fresh = cached_plan(conf, folder), plan.Plan.load(conf)
+    monkeypatch.setattr(decision, "read_decision", lambda *a: pytest.fail("read a decision file kept unchanged"))
+    again = cached_plan(conf, folder)
+    assert again.decisions == first.decisions == fresh.decisions
+    monkeypatch.undo()
+    path = os.path.join(conf, "decision", "gear.yaml")
+    with open(path) as fh:
+        text = fh.read()
+    with open(path, "w") as fh:
+        fh.write(text.replace('label: "45.72 m time (s)"', 'label: "45.72 m (s)"'))
+    edited = cached_plan(conf, folder)
+    assert edited.decisions["gear"].objectives[0].label == "45.72 m (s)"
+
+
+def test_a_study_the_decisions_name_changed_is_checked_again(conf, folder):
+    cached_plan(conf, folder)
+    os.remove(os.path.join(conf, "study", "gear_acceleration.yaml"))
+    with pytest.raises(Exception, match="gear_acceleration"):
+        cached_plan(conf, folder)
+
+
+def test_the_baseline_studies_are_repro_yamls_or_every_study_when_it_names_none(conf, folder):
+    named = cached_plan(conf, folder).baseline_studies
+    assert named[:3] == ["reference", "gear_ratio", "vehicle_mass"] and "tiny" not in named
+    path = os.path.join(conf, "repro.yaml")
+    with open(path) as fh:
+        lines = [line for line in fh.read().splitlines() if not line.startswith("baseline_studies:")]
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+    p = cached_plan(conf, folder)
+    assert p.baseline_studies == list(p.studies) and "tiny" in p.baseline_studies
