@@ -31,6 +31,8 @@ def decision_files(name: str) -> dict[str, str]:
     }
 
 
+# What an error naming a damaged output tells the user to do (the planner's, a job's, the report's).
+DAMAGED_FIX = "delete it and run snakemake again, which rebuilds it"
 TYRE_FIGURE = "report/figures/tyre_force_slip.png"
 
 

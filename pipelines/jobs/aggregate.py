@@ -6,7 +6,7 @@ import pandas as pd
 
 from model.io import write_parquet
 from pipelines.core import provenance
-from pipelines.planning.plan import DAMAGED_FIX
+from pipelines.core.paths import DAMAGED_FIX
 
 # Columns of a batch file that say how a row was computed, not what: kept in the batch files.
 BATCH_ONLY = ("config_base", "config_digest")

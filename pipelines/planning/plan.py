@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from model.schema import ConfigError, plain, read_yaml
-from pipelines.core.paths import TYRE_FIGURE, decision_files, extra_figure_path
+from pipelines.core.paths import DAMAGED_FIX, TYRE_FIGURE, decision_files, extra_figure_path
 from pipelines.planning import batches
 from pipelines.planning.cache import PlanCache, composed_files, conf_files
 from pipelines.planning.handoff import Handoff, conf_digest
@@ -88,7 +88,6 @@ POINT_FILES = {
     "timeseries": ("timeseries.parquet", "config.yaml"),
     "cells": ("timeseries.parquet", "config.yaml", "cells.parquet"),
 }
-DAMAGED_FIX = "delete it and run snakemake again, which rebuilds it"
 
 
 def damage(path: str) -> str | None:

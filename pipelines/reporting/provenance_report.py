@@ -11,7 +11,7 @@ from collections import defaultdict
 
 from model.io import read_metadata, write_text
 from pipelines.core import provenance
-from pipelines.planning.plan import DAMAGED_FIX
+from pipelines.core.paths import DAMAGED_FIX
 
 HEADER = """\
 # Provenance

@@ -1,10 +1,14 @@
 """Provenance: which code and packages computed a result, and how the report shows it."""
 
 import copy
+import os
 
 from pipelines.core import provenance
 from pipelines.reporting import provenance_report
 from tests.helpers import ROOT
+
+# What plans the DAG (pipelines/planning/) and the batch jobs' way to it: no rule's job runs them.
+PLANNER = ("pipelines/planning/", "pipelines/jobs/batch_configs.py")
 
 
 def test_the_code_version_of_this_checkout_is_its_git_commit():
@@ -99,6 +103,18 @@ def test_a_simulation_reruns_for_neither_planner_nor_report_decision_or_command_
         )
     ]
     assert not elsewhere, f"the simulations' code digest follows {elsewhere}: an edit there would rerun them all"
+
+
+def test_no_rule_reruns_for_the_planners_code():
+    import glob
+
+    following = {
+        os.path.basename(script): sorted(
+            p for p in _relative(provenance.imported_sources(script)) if p.startswith(PLANNER)
+        )
+        for script in glob.glob(os.path.join(ROOT, "pipelines", "scripts", "*.py"))
+    }
+    assert len(following) > 10 and not any(following.values()), following
 
 
 def test_a_config_builder_and_what_only_it_imports_are_outside_the_code_digest(tmp_path, monkeypatch):
