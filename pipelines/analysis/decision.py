@@ -137,7 +137,7 @@ def _pick(worst: np.ndarray, total: np.ndarray, candidates: np.ndarray) -> int:
 
 def decide(joined: pd.DataFrame, d: Decision) -> pd.DataFrame:
     """The decision table: the joined objectives, the front and the shortfalls per condition, the picks."""
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     table = joined.reset_index(drop=True).copy()
     columns = [o.column for o in d.objectives]
@@ -194,14 +194,14 @@ def _fmt(v: float) -> str:
 
 
 def _condition(d: Decision, row: pd.Series) -> str:
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     return ", ".join(f"{k} = {format_value(_item(row[k]))}" for k in d.per) or "all"
 
 
 def decision_text(table: pd.DataFrame, d: Decision) -> list[str]:
     """The recommendation and why, in Markdown lines, read from the decision table (:func:`decide`)."""
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     design = d.design
     columns = [o.column for o in d.objectives]
@@ -264,7 +264,7 @@ def decision_text(table: pd.DataFrame, d: Decision) -> list[str]:
 
 def _against_paper_text(cmp: pd.DataFrame, d: Decision, chosen: Any) -> str:
     """How the recommended design compares with the paper's, objective by objective over the conditions."""
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     if cmp.empty or chosen == d.paper:
         return ""
@@ -284,7 +284,7 @@ def _against_paper_text(cmp: pd.DataFrame, d: Decision, chosen: Any) -> str:
 
 def _others_text(table: pd.DataFrame, d: Decision, chosen: Any) -> str:
     """What the designs beside the chosen one (its neighbours and the ends of the range) fall short on."""
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     order = list(dict.fromkeys(table[d.design].tolist()))
     k = order.index(chosen)
@@ -304,7 +304,7 @@ def against_paper(table: pd.DataFrame, d: Decision) -> pd.DataFrame:
     condition and objective, each design's value and its shortfall from that condition's best (%).
 
     Empty without a paper design among the table's."""
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     if d.paper is None or not (table[d.design] == d.paper).any():
         return pd.DataFrame()
@@ -385,9 +385,9 @@ def decision_figure(table: pd.DataFrame, d: Decision, path: str, render) -> None
     """
     import matplotlib.pyplot as plt
 
+    from pipelines.core.point_ids import format_value
     from pipelines.reporting.figures import OURS_COLOR, PAPER_COLOR, STYLE, save
     from pipelines.reporting.labels import annotate_points
-    from pipelines.studies.study import format_value
 
     first, others = d.objectives[0], d.objectives[1:]
     groups = list(table.groupby(list(d.per), sort=False)) if d.per else [((), table)]

@@ -144,7 +144,7 @@ def run_tyre_curves(config_path: str, surface_paths: list[str], report_conf_path
 
 
 def _label(values: dict[str, Any]) -> str:
-    from pipelines.studies.study import format_value
+    from pipelines.core.point_ids import format_value
 
     return ", ".join(f"{format_value(v)}" if k == "surface" else f"{k}={format_value(v)}" for k, v in values.items())
 

@@ -24,8 +24,8 @@ from model.cycle import DriveCycle  # noqa: E402
 from model.io import atomic_path, write_csv  # noqa: E402
 from model.units import KMH_PER_MPS  # noqa: E402
 from pipelines.core.paths import figure_data_path  # noqa: E402
+from pipelines.core.point_ids import format_value, id_texts  # noqa: E402
 from pipelines.reporting.layout import StudyLayout, study_layout  # noqa: E402
-from pipelines.studies.study import format_value, id_texts  # noqa: E402
 
 STYLE = {
     "figure.figsize": (8.0, 3.6),

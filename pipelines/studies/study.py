@@ -45,12 +45,12 @@ from omegaconf import OmegaConf
 
 from pipelines.core.batch_file import flatten  # noqa: F401  (a config as dotted keys: the planner's too)
 from pipelines.core.paths import ROOT
+from pipelines.core.point_ids import BASE_POINT, format_value, id_texts  # noqa: F401  (the planner's too)
 from pipelines.schemas.study import GRID_MODES, OUTPUTS  # noqa: F401  (OUTPUTS: what a study writes per point)
 
 # A study file's keys, their types and ranges: one schema per mode (pipelines/schemas/study.py).
 # The pipeline's own settings (batch sizing, the point limit): conf/sweep.yaml (pipelines/schemas/settings.py).
 SWEEP_FILE = "sweep.yaml"
-BASE_POINT = "base"  # the id of the one point of a study without axes
 # A study file is a few lines; a bigger one is a mistake or an attack on the parser.
 MAX_STUDY_BYTES = 64 * 1024
 # An axis key: names joined by '.', as in vehicle.mass_kg or a nested group battery.cell.
@@ -121,17 +121,6 @@ def sweep_settings(conf_dir: str) -> dict[str, Any]:
 
 # --------------------------------------------------------------------------
 # axis values
-
-
-def format_value(value: Any) -> str:
-    """The text of a value in a point id and in a Hydra override; round-trips through Hydra's parser."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if value is None:
-        return "null"
-    if isinstance(value, float):
-        return repr(value)  # 6.0 stays "6.0", so it parses back as a float
-    return str(value)
 
 
 def sweep_length(sweep: Any) -> int | None:
@@ -214,14 +203,6 @@ def check_key(path: str, key: str) -> None:
             f"{path}: axes.{key}: not a config key; expected names of letters, digits and '_' "
             "joined by '.' (e.g. vehicle.mass_kg, or a group: motor, battery.cell)"
         )
-
-
-def id_texts(point_id: str) -> dict[str, str]:
-    """The inverse of a point id: each axis key's value as the id writes it, the study file's text
-    (``vehicle.mass_kg=240`` gives 240 where the config that ran holds 240.0)."""
-    if point_id == BASE_POINT:
-        return {}
-    return dict(part.partition("=")[::2] for part in point_id.split(","))
 
 
 def is_path_key(key: str | None) -> bool:

@@ -117,6 +117,17 @@ def test_no_rule_reruns_for_the_planners_code():
     assert len(following) > 10 and not any(following.values()), following
 
 
+def test_a_studys_aggregate_table_and_figures_rerun_for_neither_the_study_reader_nor_the_resolver():
+    scripts = ("aggregate_study", "study_report", "study_extra_figure", "scope_figures", "paper_tables")
+    following = {
+        name: sorted(
+            p for p in _relative(provenance.imported_sources(_script(name))) if p.startswith("pipelines/studies/")
+        )
+        for name in scripts
+    }
+    assert not any(following.values()), following
+
+
 def test_a_config_builder_and_what_only_it_imports_are_outside_the_code_digest(tmp_path, monkeypatch):
     script = _tree(tmp_path)
     (tmp_path / "pipelines" / "builder.py").write_text("from pipelines import other, late\n")
