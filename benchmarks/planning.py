@@ -116,6 +116,7 @@ PLANNER_AND_REPORT = (
     "pipelines/schemas/settings.py",
     "pipelines/jobs/batch_configs.py",
     "pipelines/reporting/report.py",
+    "pipelines/core/paths.py",
 )
 
 

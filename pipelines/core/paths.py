@@ -1,13 +1,8 @@
-"""Where things are: the checkout, the config tree a run uses, and the report's output paths by name."""
+"""Where things are: the report's output paths by name (and, from checkout.py, the checkout and the config tree)."""
 
 import os
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # the project checkout
-
-
-def conf_dir(config) -> str:
-    """The config tree a run uses: `--config conf=DIR` (the tests use it), else this checkout's conf/."""
-    return os.path.abspath(config.get("conf", os.path.join(ROOT, "conf")))
+from pipelines.core.checkout import ROOT, conf_dir  # noqa: F401  (the checkout, the config tree: checkout.py)
 
 
 def figure_data_path(figure_path: str) -> str:

@@ -20,7 +20,7 @@ from importlib import metadata
 from typing import Any
 
 from pipelines.core import numerics
-from pipelines.core.paths import ROOT
+from pipelines.core.checkout import ROOT
 
 CORE_PACKAGES = ("numpy", "scipy", "pandas", "pyarrow", "numba", "hydra-core", "omegaconf", "matplotlib", "snakemake")
 # The pipeline's outputs: rebuilding them does not make the code "dirty".

@@ -4,7 +4,7 @@ I/O only: the job's files and params go to pipelines/jobs/simulate_batch.py; the
 """
 
 from pipelines.core import joblog
-from pipelines.core.paths import conf_dir
+from pipelines.core.checkout import conf_dir
 from pipelines.jobs import simulate_batch
 
 sm = globals()["snakemake"]

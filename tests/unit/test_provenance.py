@@ -91,6 +91,7 @@ def test_a_simulation_reruns_for_neither_planner_nor_report_decision_or_command_
                 "pipelines/studies/",
                 "pipelines/schemas/",
                 "pipelines/jobs/batch_configs.py",
+                "pipelines/core/paths.py",  # the report's output paths
                 "pipelines/reporting/",
                 "pipelines/analysis/",
                 "pipelines/schemas/decision.py",
