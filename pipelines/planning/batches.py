@@ -203,15 +203,13 @@ class Footers:
 
     def save(self) -> None:
         """Write the record (whole, by a rename) if a footer was added; a record not written costs only a read."""
-        from model.io import atomic_path
+        from model.io import write_text
 
         if self.record is None or not self._dirty:
             return
         kept = {p: m for p, m in self._load().items() if os.path.isfile(p)}
         try:
-            os.makedirs(os.path.dirname(self.record) or ".", exist_ok=True)
-            with atomic_path(self.record) as tmp, open(tmp, "w") as fh:
-                json.dump(kept, fh, sort_keys=True)
+            write_text(json.dumps(kept, sort_keys=True), self.record)
             self._dirty = False
         except OSError:
             pass
