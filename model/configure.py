@@ -16,7 +16,7 @@ import math
 from collections.abc import Iterable
 from typing import Any
 
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import MISSING, DictConfig, OmegaConf
 
 from . import driver, motor_map, sensors, vehicle
 from .config import (
@@ -402,8 +402,24 @@ def _missing(exc: Exception, choices: dict[str, Any] | None = None) -> ConfigErr
     )
 
 
+def missing_keys(cfg: DictConfig) -> set[str]:
+    """The keys no file gave a value (``???``), dotted as ``OmegaConf.missing_keys`` names them, read from one
+    plain copy of the config: OmegaConf's own resolves each node on the way, two thirds of a compose's time."""
+    missing: set[str] = set()
+    stack: list[tuple[str, Any]] = [("", OmegaConf.to_container(cfg, resolve=False))]
+    while stack:
+        key, value = stack.pop()
+        if value == MISSING:
+            missing.add(key)
+        elif isinstance(value, dict):
+            stack.extend((f"{key}.{k}" if key else str(k), v) for k, v in value.items())
+        elif isinstance(value, list):
+            stack.extend((f"{key}[{i}]", v) for i, v in enumerate(value))
+    return missing
+
+
 def _check_missing(cfg: DictConfig, choices: dict[str, Any]) -> None:
-    missing = sorted(OmegaConf.missing_keys(cfg))
+    missing = sorted(missing_keys(cfg))
     if missing:
 
         class _Missing(Exception):

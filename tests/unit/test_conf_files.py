@@ -51,6 +51,20 @@ def test_a_deleted_line_of_a_model_group_is_refused_naming_the_key_and_file(conf
     assert named in str(err.value), str(err.value)
 
 
+def test_the_missing_keys_are_the_ones_omegaconf_names_in_its_own_dotted_form():
+    from omegaconf import OmegaConf
+
+    from model.configure import missing_keys
+
+    cfg = model.compose([])
+    assert missing_keys(cfg) == set()
+    cfg.vehicle.mass_kg = "???"
+    cfg.battery.cell.ocv_v[1] = "???"
+    cfg.sim.checks = "???"  # a whole block
+    expected = {"vehicle.mass_kg", "battery.cell.ocv_v[1]", "sim.checks"}
+    assert missing_keys(cfg) == OmegaConf.missing_keys(cfg) == expected
+
+
 def test_a_rated_point_motor_without_its_rated_block_is_refused(conf_copy):
     path = conf_copy / "motor" / "pmsm_8p4kw_losses.yaml"
     path.write_text(path.read_text().split("rated:")[0])
