@@ -15,14 +15,10 @@ import pytest
 
 import model
 import model.configure
-from tests.helpers import ROOT, memoised, paper_subset, published_studies, snakemake
+from tests.helpers import ROOT, paper_subset, published_studies, snakemake
 
 TESTS = pathlib.Path(__file__).resolve().parent
 PARTS = ("unit", "workflow")  # tests/unit/, tests/workflow/: registered as markers in pyproject.toml
-
-# Each config composed once per worker (tests/helpers.py, memoised): in-process composes were half of the
-# CPU time of tests/unit/. Jobs and apps that the tests start compose as always.
-model.compose = model.configure.compose = memoised(model.configure.compose)
 
 
 @pytest.hookimpl(tryfirst=True)  # before `-m` deselects and before xdist reads the groups

@@ -5,8 +5,6 @@ Plain functions, imported as ``from tests.helpers import ...``; the fixtures are
 
 import collections
 import collections.abc
-import copy
-import functools
 import os
 import pathlib
 import re
@@ -21,41 +19,6 @@ import model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONFIGS = os.path.join(ROOT, "tests", "configs")  # the tests' own settings of what a copy of conf/ keeps
-
-
-def conf_state(config_dir: str | None) -> tuple:
-    """What a compose reads from a conf tree: every file's path, size and modification time."""
-    root = config_dir or os.path.join(ROOT, "conf")
-    return tuple(
-        (os.path.join(d, f), st.st_size, st.st_mtime_ns)
-        for d, _, files in sorted(os.walk(root))
-        for f in sorted(files)
-        for st in (os.stat(os.path.join(d, f)),)
-    )
-
-
-def memoised(compose, size=64):
-    """model.compose, composing each (overrides, conf tree as it is on disk) once per test process.
-
-    Hydra reads and merges every file of the tree on each call (about 0.3 s); the tests compose the same
-    config in many places. A repeat gets a deep copy of the first result (a test may change its copy); a
-    changed file of the tree (a test's edited copy of conf/) is another key, and a compose that raises is
-    not kept, so each call raises as the real one does.
-    """
-    kept: collections.OrderedDict = collections.OrderedDict()
-
-    @functools.wraps(compose)
-    def composed(overrides=None, config_dir=None):
-        key = (tuple(overrides or ()), config_dir, conf_state(config_dir))
-        if key not in kept:
-            kept[key] = compose(overrides, config_dir)
-            if len(kept) > size:
-                kept.popitem(last=False)
-        kept.move_to_end(key)
-        return copy.deepcopy(kept[key])
-
-    composed.uncached = compose
-    return composed
 
 
 def cfg(*overrides):
