@@ -2,6 +2,7 @@
 share the checkout but not a CPU never share a cache index."""
 
 import os
+import shutil
 import subprocess
 import sys
 
@@ -82,19 +83,28 @@ def _run_kernel(folder, cache):
     return run.stderr
 
 
+@pytest.fixture(scope="module")
+def compiled_kernel(tmp_path_factory):
+    """A folder with kmod.py and a cache its kernel was compiled into (each test damages a copy of the cache:
+    numba finds a cached kernel by its source file's path, which the copies share)."""
+    folder = tmp_path_factory.mktemp("kernel")
+    (folder / "kmod.py").write_text(KERNEL)
+    assert _run_kernel(folder, folder / "cache") == ""  # compiles and caches
+    return folder
+
+
 @pytest.mark.parametrize("suffix", [".nbi", ".nbc"])
-def test_a_truncated_cache_file_is_compiled_again_with_a_warning_and_rewritten(tmp_path, suffix):
-    (tmp_path / "kmod.py").write_text(KERNEL)
+def test_a_truncated_cache_file_is_compiled_again_with_a_warning_and_rewritten(compiled_kernel, tmp_path, suffix):
     cache = tmp_path / "cache"
-    assert _run_kernel(tmp_path, cache) == ""  # compiles and caches
+    shutil.copytree(compiled_kernel / "cache", cache)
     (entry,) = [p for p in cache.rglob("kmod.twice-*") if p.suffix == suffix]
     size = entry.stat().st_size
     entry.write_bytes(entry.read_bytes()[:20])  # a full disk, a killed copy
-    warned = _run_kernel(tmp_path, cache)
+    warned = _run_kernel(compiled_kernel, cache)
     assert warned.count(f"numba cache: {entry} is damaged (") == 1, warned
     assert "compiling the kernel again, which rewrites it" in warned, warned
     assert entry.stat().st_size == size  # rewritten whole
-    assert _run_kernel(tmp_path, cache) == ""  # read from the cache again
+    assert _run_kernel(compiled_kernel, cache) == ""  # read from the cache again
 
 
 def _held_lock():

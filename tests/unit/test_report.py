@@ -1,7 +1,7 @@
 """Tables and figures of the report: verdicts against the paper, paper tables, byte-stable figures."""
 
+import dataclasses
 import math
-import time
 
 import numpy as np
 import pandas as pd
@@ -95,11 +95,11 @@ def test_a_study_figure_is_byte_identical_when_drawn_twice(tmp_path, mass_study)
 
 
 @pytest.mark.parametrize("fmt, stamp", [("svg", b"<dc:date>"), ("pdf", b"/CreationDate"), ("png", b"Software")])
-def test_a_figure_carries_no_date_or_version_and_is_byte_identical_a_second_later(tmp_path, mass_study, fmt, stamp):
+def test_a_figure_carries_no_date_or_version_and_is_byte_identical_at_another_date(tmp_path, mass_study, fmt, stamp):
     first, second = tmp_path / f"a.{fmt}", tmp_path / f"b.{fmt}"
     draw_mass_study(mass_study, first)
-    time.sleep(1.1)  # a date stamp, had one been written, would now differ
-    draw_mass_study(mass_study, second)
+    # matplotlib dates a file by SOURCE_DATE_EPOCH, which the render sets: a date, had one been written, differs
+    draw_mass_study(mass_study, second, dataclasses.replace(RENDER, source_date_epoch=1_000_000_000))
     assert stamp not in first.read_bytes()
     assert first.read_bytes() == second.read_bytes()
 
