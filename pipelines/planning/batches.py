@@ -33,6 +33,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from pipelines.core.batch_file import META_BASES, META_CODE, META_DIGEST, RANGE_TO_CUTOFF
+from pipelines.planning.cache import read_record, write_record
 from pipelines.studies.study import Study
 
 BATCH_DIR = "batches"
@@ -175,14 +176,7 @@ class Footers:
 
     def _load(self) -> dict[str, list[Any]]:
         if self._seen is None:
-            self._seen = {}
-            if self.record is not None:
-                try:
-                    with open(self.record) as fh:
-                        seen = json.load(fh)
-                    self._seen = seen if isinstance(seen, dict) else {}
-                except (OSError, ValueError):
-                    pass  # none yet, or damaged: every footer is read
+            self._seen = read_record(self.record)  # none yet, or damaged: every footer is read
         return self._seen
 
     def recorded(self, path: str, digest: str, code_digest: str) -> Recorded | None:
@@ -203,16 +197,10 @@ class Footers:
 
     def save(self) -> None:
         """Write the record (whole, by a rename) if a footer was added; a record not written costs only a read."""
-        from model.io import write_text
-
         if self.record is None or not self._dirty:
             return
-        kept = {p: m for p, m in self._load().items() if os.path.isfile(p)}
-        try:
-            write_text(json.dumps(kept, sort_keys=True), self.record)
-            self._dirty = False
-        except OSError:
-            pass
+        write_record({p: m for p, m in self._load().items() if os.path.isfile(p)}, self.record)
+        self._dirty = False
 
 
 def _show(value: Any) -> str:

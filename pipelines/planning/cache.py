@@ -23,6 +23,7 @@ again and the file rewritten (whole, by a rename).
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import pickle
 import platform
@@ -45,6 +46,31 @@ def file_digest(path: str) -> str | None:
             return hashlib.sha256(fh.read()).hexdigest()
     except OSError:
         return None
+
+
+def read_record(path: str | None) -> dict[str, Any]:
+    """A JSON record kept beside the plan cache (what a call found, for the next), or {} when there is none
+    or it is damaged: the caller then reads everything the record would have spared it."""
+    if path is None:
+        return {}
+    try:
+        with open(path) as fh:
+            record = json.load(fh)
+    except (OSError, ValueError):
+        return {}
+    return record if isinstance(record, dict) else {}
+
+
+def write_record(record: dict[str, Any], path: str) -> None:
+    """Write a record for read_record (whole, by a rename); one that cannot be written costs the next call only
+    the reads it would have spared."""
+    from model.io import write_text
+
+    try:
+        os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+        write_text(json.dumps(record, sort_keys=True), path)
+    except OSError:
+        pass
 
 
 def code_key(conf_dir: str, root: str | None = None, sources: list[str] | None = None) -> str:

@@ -22,7 +22,7 @@ from typing import Any
 from model.schema import ConfigError, plain, read_yaml
 from pipelines.core.paths import DAMAGED_FIX, TYRE_FIGURE, decision_files, extra_figure_path
 from pipelines.planning import batches
-from pipelines.planning.cache import PlanCache, composed_files, conf_files
+from pipelines.planning.cache import PlanCache, composed_files, conf_files, read_record, write_record
 from pipelines.planning.handoff import Handoff, conf_digest
 from pipelines.schemas import settings as settings_files
 from pipelines.studies.reader import read_study
@@ -119,17 +119,6 @@ READABLE_OUTPUTS = os.path.join(".cache", "ebaja-plan", "readable-outputs.json")
 BATCH_FOOTERS = "batch-footers.json"
 
 
-def _readable_record(path: str | None) -> dict[str, list[int]]:
-    if path is None:
-        return {}
-    try:
-        with open(path) as fh:
-            record = json.load(fh)
-    except (OSError, ValueError):
-        return {}  # none yet, or damaged: every output is read
-    return record if isinstance(record, dict) else {}
-
-
 def remove_damaged(paths: list[str], record: str | None = None) -> list[tuple[str, str]]:
     """Delete the existing outputs among `paths` that cannot be read; (path, why) of each.
 
@@ -137,7 +126,7 @@ def remove_damaged(paths: list[str], record: str | None = None) -> list[tuple[st
     found it readable is not read again, and the record is rewritten (whole, by a rename) when it changed."""
     import stat
 
-    seen = _readable_record(record)
+    seen = read_record(record)  # none yet, or damaged: every output is read
     readable: dict[str, list[int]] = {}
     removed = []
     for path in paths:
@@ -161,14 +150,7 @@ def remove_damaged(paths: list[str], record: str | None = None) -> list[tuple[st
             ) from None
         removed.append((path, why))
     if record is not None and readable != seen:
-        from model.io import atomic_path
-
-        try:
-            os.makedirs(os.path.dirname(record) or ".", exist_ok=True)
-            with atomic_path(record) as tmp, open(tmp, "w") as fh:
-                json.dump(readable, fh, sort_keys=True)
-        except OSError:
-            pass  # a record that cannot be written only costs the next call the reading
+        write_record(readable, record)
     return removed
 
 
