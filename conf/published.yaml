@@ -196,7 +196,7 @@ tables:
     # one sentence per moved number, under the table in the report.
     notes:
       - >-
-        The mass budget (model/vehicle.py): vehicle.mass_kg = 270 kg is the vehicle with the paper's
+        The mass budget (model/mass.py): vehicle.mass_kg = 270 kg is the vehicle with the paper's
         5-module pack of 320 cells (vehicle.mass_includes_cells), and each cell more or fewer adds or
         sheds battery.cell.mass_kg / battery.cell_to_pack_mass_ratio = 69 g / 0.8 = 86.25 g: the
         4-module vehicle weighs 264.48 kg and the 6-module one 275.52 kg (column vehicle_mass_kg of the

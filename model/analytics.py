@@ -11,7 +11,7 @@ import difflib
 import numpy as np
 import pandas as pd
 
-from . import battery, columns, driveline, estimator, events, motor, tyre, vehicle
+from . import battery, columns, driveline, estimator, events, mass, motor, tyre, vehicle
 from .config import Config
 from .schema import ConfigError
 from .timeloop import RawRun
@@ -161,7 +161,7 @@ def energy_balance(run: RawRun) -> dict[str, float]:
     c = run.config
     tyre_p = tyre.params(c)
     translating = tyre.mass_with_free_wheels_kg(
-        vehicle.total_mass_kg(c.vehicle, c.battery), c.vehicle.tire_radius_m, tyre_p
+        mass.total_mass_kg(c.vehicle, c.battery), c.vehicle.tire_radius_m, tyre_p
     )
     terms = {
         "aero_j": acc["aero_j"],

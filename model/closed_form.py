@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from . import analytics, driveline, motor, vehicle
+from . import analytics, driveline, mass, motor, vehicle
 from .config import Config
 from .units import KMH_PER_MPS, WH_PER_KWH
 
@@ -49,6 +49,6 @@ def figures(c: Config) -> dict[str, float]:
         "pack_voltage_nominal_v": v_nom,
         "pack_capacity_ah": q_ah,
         "pack_energy_kwh": v_nom * q_ah / WH_PER_KWH,
-        "vehicle_mass_kg": vp.mass_kg,  # with this pack (vehicle.total_mass_kg)
-        "pack_mass_kg": vehicle.pack_cells(c.battery) * vehicle.pack_mass_per_cell_kg(c.battery),
+        "vehicle_mass_kg": vp.mass_kg,  # with this pack (mass.total_mass_kg)
+        "pack_mass_kg": mass.pack_cells(c.battery) * mass.pack_mass_per_cell_kg(c.battery),
     }

@@ -373,7 +373,7 @@ class CellConfig:
         why="Li-ion cells are 1.8 (LTO) to 3.9 V nominal",
     )
     mass_kg: float = required(
-        "mass of one cell (the vehicle's mass budget, model/vehicle.py)",
+        "mass of one cell (the vehicle's mass budget, model/mass.py)",
         gt=0,
         lt=2,
         why="18650 cells weigh 45 g, large pouch cells about 1 kg",

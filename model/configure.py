@@ -1,8 +1,8 @@
 """The run's Config, composed, checked and built: Hydra's composition of ``conf/``, the ranges of the
 schema (model/config.py) and the rules across its fields and blocks, before any simulation starts.
 
-The rules that need a block's own arithmetic are the block's (the mass budget: model/vehicle.py; the
-step against the driver loop: model/driver.py; the sensors' rate: model/sensors.py; a motor's loss map:
+The rules that need a block's own arithmetic are the block's (the mass budget: model/mass.py; the
+step against the driver loop: model/driver_loop.py; the sensors' rate: model/sensors.py; a motor's loss map:
 model/motor_map.py): this module, above the blocks, calls them, so that no block imports it and the
 schema imports no block.
 """
@@ -18,7 +18,7 @@ from typing import Any
 
 from omegaconf import MISSING, DictConfig, OmegaConf
 
-from . import driver, motor_map, sensors, vehicle
+from . import driver_loop, mass, motor_map, sensors
 from .config import (
     MOVED,
     OPTIONS,
@@ -370,9 +370,9 @@ def validate(cfg: Config, changed: Iterable[str] | None = None) -> Config:
         ratio = value / cfg.sim.dt_s
         if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
             raise ConfigError(f"sim.{key}={value}: expected a whole multiple of sim.dt_s={cfg.sim.dt_s}")
-    vehicle.check_mass(cfg)
+    mass.check_mass(cfg)
     _check_axle_loads(cfg.vehicle)
-    driver.check_step(cfg)
+    driver_loop.check_step(cfg)
     _check_event(cfg.scenario, cfg.cycle)
     if b.estimator.method != "none":  # the sensors are read only by an estimator
         sensors.sample_every(b.sensors.sample_dt_s, cfg.sim.output_dt_s)

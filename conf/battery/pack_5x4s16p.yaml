@@ -11,7 +11,7 @@ modules_in_series: 5
 cells_in_series: 4
 cells_in_parallel: 16
 wiring_resistance_ohm: 0.05   # battery.inResistance, Table 3 / Eq. (12)
-# The cells' share of the pack's mass, for the mass budget (model/vehicle.py):
+# The cells' share of the pack's mass, for the mass budget (model/mass.py):
 # batterydesign.net's "Cell to Pack Mass Ratio" gives 84 % for the BMW i3 pack
 # (2013) and 90 % for the BYD Han (2023), large packs with little structure per
 # cell; a small pack of 64-cell modules in housings carries more per cell, and

@@ -1,7 +1,7 @@
 # eBAJA eATV, Table 3 "Modified" column and Section IV.
 name: ebaja_atv
 mass_kg: 270.0                # vehicle.mass, Table 3: the total, driver and the paper's pack included
-# The mass budget (model/vehicle.py, total_mass_kg): the paper gives one total,
+# The mass budget (model/mass.py, total_mass_kg): the paper gives one total,
 # 270 kg with its 5 x 4S16P pack, and no split of it, so that total stays the
 # configured value and another pack adds or sheds its difference in cells,
 # battery.cell.mass_kg / battery.cell_to_pack_mass_ratio each (86.25 g). The

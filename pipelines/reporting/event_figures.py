@@ -68,10 +68,10 @@ def tyre_params_on(c, surface) -> Any:
 
 def static_driven_load_n(c) -> float:
     """The normal load on the driven tyres of c's vehicle at rest on the flat (its pack's mass included)."""
-    from model import tyre, vehicle
+    from model import mass, tyre
 
     return float(
-        tyre.driven_load(vehicle.total_mass_kg(c.vehicle, c.battery), c.vehicle.gravity_m_s2, 0.0, 0.0, tyre.params(c))
+        tyre.driven_load(mass.total_mass_kg(c.vehicle, c.battery), c.vehicle.gravity_m_s2, 0.0, 0.0, tyre.params(c))
     )
 
 

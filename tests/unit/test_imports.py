@@ -64,3 +64,19 @@ def test_parsing_the_workflow_imports_none_of_the_libraries_only_jobs_need():
     )
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]", f"parsing the workflow imports {out.stdout.strip()}"
+
+
+def test_checking_a_config_imports_none_of_the_libraries_only_runs_need():
+    # the planner checks every point of a study in the Snakemake process: numba alone is 0.4 s of a call
+    import subprocess
+    import sys
+
+    from tests.helpers import ROOT
+
+    code = (
+        "import sys, model\n"
+        "model.to_config(model.compose(['scenario=hill_climb', 'vehicle.mass_kg=300']))\n"
+        "print(sorted({n.split('.')[0] for n in sys.modules} & {'numba', 'scipy', 'pandas', 'pyarrow', 'matplotlib'}))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", f"checking a config imports {out.stdout.strip()}"

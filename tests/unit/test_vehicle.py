@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import model
-from model import analytics, driveline, motor, to_config, vehicle
+from model import analytics, driveline, mass, motor, to_config, vehicle
 from tests.helpers import cfg
 
 
@@ -96,30 +96,30 @@ def test_a_vehicle_that_stops_inside_a_step_travels_its_stopping_distance(vp):
     assert ds == pytest.approx(0.5 * vp.mass_kg * 0.5**2 / 3000.0)  # v0^2 / (2 a)
 
 
-# ---- the mass budget: the pack's cells feed the vehicle mass (model/vehicle.py, total_mass_kg)
+# ---- the mass budget: the pack's cells feed the vehicle mass (model/mass.py, total_mass_kg)
 
 
 def _budget(*overrides):
     c = to_config(cfg(*overrides))
-    return c, vehicle.total_mass_kg(c.vehicle, c.battery)
+    return c, mass.total_mass_kg(c.vehicle, c.battery)
 
 
 def test_the_paper_pack_gives_exactly_the_paper_mass():
-    c, mass = _budget()
-    assert vehicle.pack_cells(c.battery) == c.vehicle.mass_includes_cells == 320
-    assert mass == 270.0
+    c, total = _budget()
+    assert mass.pack_cells(c.battery) == c.vehicle.mass_includes_cells == 320
+    assert total == 270.0
 
 
 def test_a_six_module_pack_is_heavier_by_its_extra_cells_times_each_cells_share_of_the_pack():
-    c, mass = _budget("battery.modules_in_series=6")
+    c, total = _budget("battery.modules_in_series=6")
     extra_cells = 64  # one more module of 4S16P
-    assert mass == pytest.approx(270.0 + extra_cells * c.battery.cell.mass_kg / c.battery.cell_to_pack_mass_ratio)
-    assert mass == pytest.approx(275.52)  # 64 x 69 g / 0.8
+    assert total == pytest.approx(270.0 + extra_cells * c.battery.cell.mass_kg / c.battery.cell_to_pack_mass_ratio)
+    assert total == pytest.approx(275.52)  # 64 x 69 g / 0.8
 
 
 def test_a_four_module_pack_is_lighter_by_the_cells_it_lacks():
-    _, mass = _budget("battery.modules_in_series=4")
-    assert mass == pytest.approx(270.0 - 64 * 0.069 / 0.8)
+    _, total = _budget("battery.modules_in_series=4")
+    assert total == pytest.approx(270.0 - 64 * 0.069 / 0.8)
 
 
 def test_a_heavier_cell_weighs_only_through_the_cells_beyond_those_the_mass_includes():
@@ -131,9 +131,7 @@ def test_a_heavier_cell_weighs_only_through_the_cells_beyond_those_the_mass_incl
 
 def test_the_vehicle_params_carry_the_budgets_mass(c):
     six = to_config(cfg("battery.modules_in_series=6"))
-    assert vehicle.params(six.vehicle, six.surface, six.battery).mass_kg == vehicle.total_mass_kg(
-        six.vehicle, six.battery
-    )
+    assert vehicle.params(six.vehicle, six.surface, six.battery).mass_kg == mass.total_mass_kg(six.vehicle, six.battery)
     assert vehicle.params(c.vehicle, c.surface, c.battery).mass_kg == c.vehicle.mass_kg
 
 
