@@ -10,6 +10,7 @@ schema imports no block.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import logging
 import math
@@ -323,6 +324,32 @@ def _check_event(sc: ScenarioConfig, cycle: CycleConfig) -> None:
         )
 
 
+@functools.cache
+def _field_metadata(cls: type, name: str) -> Any:
+    return next(f.metadata for f in dataclasses.fields(cls) if f.name == name)
+
+
+# The block rules that passed on a point set on a validated base, by the very blocks they read: a point shares
+# its base's untouched blocks (with_value), and a config is never changed once built, so a study's points
+# check each block they share once. The values are the blocks themselves, so that no other object takes
+# their ids while they are kept.
+_PASSED: dict[tuple[Any, ...], tuple[Any, ...]] = {}
+_PASSED_MAX = 4096
+
+
+def _once_per_block(rule: Any, *blocks: Any) -> None:
+    key = (rule, *map(id, blocks))
+    if key not in _PASSED:
+        rule(*blocks)
+        if len(_PASSED) >= _PASSED_MAX:
+            _PASSED.clear()
+        _PASSED[key] = blocks
+
+
+def _always(rule: Any, *blocks: Any) -> None:
+    rule(*blocks)
+
+
 def _check_keys(cfg: Config, keys: Iterable[str]) -> None:
     """The bounds of the given dotted keys only (each a field of the nested schemas)."""
     for key in keys:
@@ -334,8 +361,7 @@ def _check_keys(cfg: Config, keys: Iterable[str]) -> None:
         if dataclasses.is_dataclass(value):
             _walk(value, key + ".")
             continue
-        meta = next(f.metadata for f in dataclasses.fields(obj) if f.name == name)
-        check_bounds(value, key, meta)
+        check_bounds(value, key, _field_metadata(type(obj), name))
         for i, item in enumerate(value) if isinstance(value, list) else ():
             if dataclasses.is_dataclass(item):
                 _walk(item, f"{key}.{i}.")
@@ -345,18 +371,21 @@ def validate(cfg: Config, changed: Iterable[str] | None = None) -> Config:
     """Check ranges and cross-field rules; return cfg unchanged or raise ConfigError.
 
     changed: the dotted keys set on a config that was validated whole before (a study's point on its
-    base): only their ranges are walked, every cross-field rule still runs. The walk of every field is
-    nine tenths of a validation, and a 10,000-point study pays it per point at every Snakemake call.
+    base): only their ranges are walked, and a rule of one or two blocks runs again only on blocks it has not
+    passed on. The walk of every field is nine tenths of a validation, and a 10,000-point study pays it per
+    point at every Snakemake call.
     """
     if changed is None:
         _walk(cfg, "")
+        rule = _always
     else:
         _check_keys(cfg, changed)
-    _check_cell(cfg.battery.cell, "battery.cell")
-    _check_thermal(cfg.battery, cfg.sim.dt_s)
-    _check_balancing(cfg.battery)
-    _check_group_spread(cfg.battery)
-    _check_cycle(cfg.cycle)
+        rule = _once_per_block
+    rule(_check_cell, cfg.battery.cell, "battery.cell")
+    rule(_check_thermal, cfg.battery, cfg.sim.dt_s)
+    rule(_check_balancing, cfg.battery)
+    rule(_check_group_spread, cfg.battery)
+    rule(_check_cycle, cfg.cycle)
     b = cfg.battery
     if b.cell_voltage_max_v <= b.cell_voltage_min_v:
         raise ConfigError(
@@ -373,7 +402,7 @@ def validate(cfg: Config, changed: Iterable[str] | None = None) -> Config:
     mass.check_mass(cfg)
     _check_axle_loads(cfg.vehicle)
     driver_loop.check_step(cfg)
-    _check_event(cfg.scenario, cfg.cycle)
+    rule(_check_event, cfg.scenario, cfg.cycle)
     if b.estimator.method != "none":  # the sensors are read only by an estimator
         sensors.sample_every(b.sensors.sample_dt_s, cfg.sim.output_dt_s)
     if cfg.motor.loss_model == "map":
@@ -456,7 +485,14 @@ class Validated:
 def with_value(obj: Any, key: str, value: Any) -> Any:
     """A copy of a nested config dataclass with one dotted field changed (the rest shared, never mutated)."""
     head, _, rest = key.partition(".")
-    return dataclasses.replace(obj, **{head: with_value(getattr(obj, head), rest, value) if rest else value})
+    value = with_value(getattr(obj, head), rest, value) if rest else value
+    if not hasattr(obj, "__dict__") or hasattr(obj, "__post_init__"):
+        return dataclasses.replace(obj, **{head: value})
+    # the fields copied as dataclasses.replace copies them, without its call of __init__ (a quarter of the time)
+    new = object.__new__(type(obj))
+    new.__dict__.update(obj.__dict__)
+    object.__setattr__(new, head, value)
+    return new
 
 
 def typed(flat: dict[str, Any]) -> Config:

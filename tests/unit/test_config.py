@@ -94,3 +94,26 @@ def test_the_apps_help_offers_only_the_groups_and_options_a_run_can_choose():
     assert not {"study", "decision", "calibration", "validation", "measured", "motor/common"} & set(groups)
     assert not any(o.startswith("schema_") for options in groups.values() for o in options)
     assert "  surface: dry_asphalt, dry_dirt" in help_text()
+
+
+def test_a_value_set_on_a_config_is_a_copy_that_shares_the_untouched_blocks():
+    import dataclasses
+
+    from model.configure import with_value
+
+    base = to_config(cfg())
+    point = with_value(base, "vehicle.mass_kg", 300.0)
+    assert point == dataclasses.replace(base, vehicle=dataclasses.replace(base.vehicle, mass_kg=300.0))
+    assert (base.vehicle.mass_kg, point.vehicle.mass_kg) == (270.0, 300.0)
+    assert point.battery is base.battery and point.vehicle is not base.vehicle
+
+
+def test_a_point_whose_values_break_a_block_rule_is_refused_after_points_that_shared_the_block_passed():
+    from model.configure import validate, with_value
+
+    base = to_config(cfg())
+    validate(with_value(base, "vehicle.mass_kg", 280.0), changed=["vehicle.mass_kg"])  # the base's cell passes
+    soc = list(reversed(base.battery.cell.soc))
+    for _ in range(2):  # a block that failed is checked again, never kept as passed
+        with pytest.raises(ConfigError, match=r"battery.cell.soc=.*expected increasing values"):
+            validate(with_value(base, "battery.cell.soc", soc), changed=["battery.cell.soc"])
