@@ -45,28 +45,30 @@ MASS_KEYS = (
 )
 
 
+def _given(v: VehicleConfig, b: BatteryConfig) -> str:
+    values = (v.mass_kg, v.mass_includes_cells, b.cell.mass_kg, b.cell_to_pack_mass_ratio)
+    return ", ".join(f"{k}={x}" for k, x in zip(MASS_KEYS, values, strict=True))
+
+
+# The heaviest vehicle the schema admits, which the vehicle with its pack must not exceed either.
+MASS_MAX_KG = next(f.metadata for f in dataclasses.fields(VehicleConfig) if f.name == "mass_kg")["le"]
+
+
 def check_mass(cfg: Config) -> None:
     """The vehicle without its pack, and the vehicle with this one, must weigh something."""
     v, b = cfg.vehicle, cfg.battery
     per_cell = pack_mass_per_cell_kg(b)
     body = v.mass_kg - v.mass_includes_cells * per_cell
-    given = ", ".join(
-        f"{k}={x}"
-        for k, x in zip(
-            MASS_KEYS, (v.mass_kg, v.mass_includes_cells, b.cell.mass_kg, b.cell_to_pack_mass_ratio), strict=True
-        )
-    )
     if body <= 0:
         raise ConfigError(
             f"the vehicle without its pack weighs {body:.4g} kg: vehicle.mass_kg less the "
-            f"{v.mass_includes_cells} cells it includes at {per_cell:.4g} kg each ({given}); expected a mass > 0: "
-            "a cell's share of the pack, battery.cell.mass_kg / battery.cell_to_pack_mass_ratio, is too large"
+            f"{v.mass_includes_cells} cells it includes at {per_cell:.4g} kg each ({_given(v, b)}); expected a "
+            "mass > 0: a cell's share of the pack, battery.cell.mass_kg / battery.cell_to_pack_mass_ratio, is too large"
         )
     total = total_mass_kg(v, b)
-    bound = next(f.metadata for f in dataclasses.fields(VehicleConfig) if f.name == "mass_kg")["le"]
-    if total > bound:
+    if total > MASS_MAX_KG:
         raise ConfigError(
-            f"the vehicle with its pack of {pack_cells(b)} cells weighs {total:.4g} kg ({given}, "
+            f"the vehicle with its pack of {pack_cells(b)} cells weighs {total:.4g} kg ({_given(v, b)}, "
             f"battery.modules_in_series={b.modules_in_series}, battery.cells_in_series={b.cells_in_series}, "
-            f"battery.cells_in_parallel={b.cells_in_parallel}); expected at most {bound} kg, as vehicle.mass_kg"
+            f"battery.cells_in_parallel={b.cells_in_parallel}); expected at most {MASS_MAX_KG} kg, as vehicle.mass_kg"
         )
