@@ -64,6 +64,7 @@ def main() -> int:
     print(f"checkout {root}: {args.points} points, median of {args.repeats} processes")
     print(f"  CPU per point: {median * 1e6:.1f} us (from {min(per_point) * 1e6:.1f} to {max(per_point) * 1e6:.1f})")
     print(f"  at 10^5 points: {median * 1e5:.1f} s (the whole -n of such a study: target 5 s)")
+    print(f"  load average {os.getloadavg()[0]:.2f} (the machine may be shared)")
     return 0
 
 
