@@ -50,7 +50,7 @@ if not USE_CONDA and (not IMPORTED_FROM or os.path.realpath(IMPORTED_FROM) != os
 from model.io import remove_stale_temporaries  # noqa: E402
 from model.schema import ConfigError  # noqa: E402
 from pipelines.core.numerics import pin_numpy_simd  # noqa: E402
-from pipelines.core.paths import conf_dir  # noqa: E402
+from pipelines.core.checkout import conf_dir  # noqa: E402
 from pipelines.planning.batches import batch_path  # noqa: E402
 from pipelines.planning.cache import PlanCache  # noqa: E402
 from pipelines.planning.plan import (

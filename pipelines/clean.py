@@ -23,8 +23,8 @@ import os
 import shutil
 import sys
 
+from pipelines.core.checkout import ROOT
 from pipelines.core.names import NAME, name_problem
-from pipelines.core.paths import ROOT
 from pipelines.planning.cache import FOLDER as CACHE_FOLDER
 from pipelines.planning.cache import SUFFIX as CACHE_SUFFIX
 from pipelines.repro.baseline import read_baseline_studies

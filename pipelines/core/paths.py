@@ -1,8 +1,6 @@
-"""Where things are: the report's output paths by name (and, from checkout.py, the checkout and the config tree)."""
+"""Where things are: the report's output paths by name (the checkout and the config tree: checkout.py)."""
 
 import os
-
-from pipelines.core.checkout import ROOT, conf_dir  # noqa: F401  (the checkout, the config tree: checkout.py)
 
 
 def figure_data_path(figure_path: str) -> str:

@@ -20,7 +20,7 @@ import numpy as np
 from model import calibration, measured
 from model.io import write_text
 from model.schema import load_yaml, required, schema_field
-from pipelines.core.paths import ROOT
+from pipelines.core.checkout import ROOT
 
 
 @dataclass

@@ -35,7 +35,7 @@ from scipy.optimize import brentq
 from model import calibration, measured, replay
 from model.io import write_parquet, write_text
 from model.schema import ConfigError, load_yaml, required, schema_field
-from pipelines.core.paths import ROOT
+from pipelines.core.checkout import ROOT
 
 GRID_S = 1.0  # the error measure's grid
 MATCH_SCALE_TOLERANCE = 1e-4  # capacity_matched: the scale to 0.01 %, 3 mAh of the Leaf cell's 30.5 Ah

@@ -78,7 +78,7 @@ def code_key(conf_dir: str, root: str | None = None, sources: list[str] | None =
     default this one; `sources`, if known: what plan.py imports), the packages, conf/'s place."""
     from importlib import metadata
 
-    from pipelines.core.paths import ROOT
+    from pipelines.core.checkout import ROOT
     from pipelines.core.provenance import imported_sources, source_digest
 
     root = root or ROOT
@@ -180,7 +180,7 @@ class PlanCache:
 
     def _code_key(self) -> str:
         """code_key, with the list of the planning code's sources (a parse of each) kept like a code digest."""
-        from pipelines.core.paths import ROOT
+        from pipelines.core.checkout import ROOT
         from pipelines.core.provenance import PROJECT_PACKAGES, imported_sources
 
         self.key = SOURCES_KEY
@@ -223,7 +223,7 @@ class PlanCache:
     def code_digest(self, script: str) -> str:
         """provenance.code_digest of a rule's script, kept while the sources it reads and the packages' file
         names (a module added) are unchanged."""
-        from pipelines.core.paths import ROOT
+        from pipelines.core.checkout import ROOT
         from pipelines.core.provenance import PROJECT_PACKAGES, code_digest, imported_sources
 
         name = os.path.splitext(os.path.basename(script))[0]

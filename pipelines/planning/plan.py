@@ -201,7 +201,7 @@ def measurement_plan(conf_dir: str, cache: PlanCache | None = None) -> dict[str,
 
     if cache is None:
         return compute()
-    from pipelines.core.paths import ROOT
+    from pipelines.core.checkout import ROOT
 
     read = [f for f in conf_files(conf_dir) if os.path.relpath(f, conf_dir).split(os.sep)[0] in MEASUREMENT_CONF]
     code = [os.path.join(ROOT, "pipelines", "measurement", name) for name in ("validation.py", "calibration.py")]

@@ -46,8 +46,9 @@ import pandas as pd
 from model.io import write_text
 from model.schema import load_yaml, plain
 from pipelines.core import provenance
+from pipelines.core.checkout import ROOT
 from pipelines.core.names import NAME as STUDY_NAME
-from pipelines.core.paths import ROOT, figure_data_path
+from pipelines.core.paths import figure_data_path
 from pipelines.repro import ignore
 from pipelines.repro.baseline import read_baseline_studies, write_baseline_studies
 from pipelines.schemas.settings import ReproSettings

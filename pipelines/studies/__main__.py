@@ -3,7 +3,7 @@
 import os
 import sys
 
-from pipelines.core.paths import ROOT
+from pipelines.core.checkout import ROOT
 
 
 def main(argv: list[str] | None = None) -> int:

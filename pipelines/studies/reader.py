@@ -67,7 +67,7 @@ def read_study(path: str, conf_dir: str) -> Study:
     Examples
     --------
     >>> import os
-    >>> from pipelines.core.paths import ROOT
+    >>> from pipelines.core.checkout import ROOT
     >>> conf = os.path.join(ROOT, "conf")
     >>> study = read_study(os.path.join(conf, "study", "gear_ratio.yaml"), conf)
     >>> study.name, study.path, study.scenario, study.mode, study.axes
@@ -207,7 +207,7 @@ def load(conf_dir: str) -> tuple[dict[str, Study], dict[str, dict[str, str]]]:
     Examples
     --------
     >>> import os, shutil, tempfile
-    >>> from pipelines.core.paths import ROOT
+    >>> from pipelines.core.checkout import ROOT
     >>> with tempfile.TemporaryDirectory() as tmp:   # a conf/ holding one study
     ...     conf = shutil.copytree(os.path.join(ROOT, "conf"), os.path.join(tmp, "conf"))
     ...     for name in os.listdir(os.path.join(conf, "study")):

@@ -44,7 +44,7 @@ from typing import Any
 from omegaconf import OmegaConf
 
 from pipelines.core.batch_file import flatten  # noqa: F401  (a config as dotted keys: the planner's too)
-from pipelines.core.paths import ROOT
+from pipelines.core.checkout import ROOT
 from pipelines.core.point_ids import BASE_POINT, format_value, id_texts  # noqa: F401  (the planner's too)
 from pipelines.schemas.study import GRID_MODES, OUTPUTS  # noqa: F401  (OUTPUTS: what a study writes per point)
 
