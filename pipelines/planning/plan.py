@@ -24,6 +24,7 @@ from pipelines.core.paths import DAMAGED_FIX, TYRE_FIGURE, decision_files, extra
 from pipelines.planning import batches
 from pipelines.planning.cache import PlanCache, composed_files, conf_files, read_record, write_record
 from pipelines.planning.handoff import Handoff, conf_digest
+from pipelines.planning.meter import Meter
 from pipelines.schemas import settings as settings_files
 from pipelines.studies.reader import read_study
 from pipelines.studies.study import (
@@ -709,10 +710,16 @@ class Plan:
     def _plan(self, s: Study) -> StudyPlan:
         """Compose and check every point of a study (and keep the plan in the cache, if there is one)."""
         self._before_composing()
+        meter = Meter(f"planning study {s.name}: points checked", len(s.points))
+        resolved = {}
         try:
-            resolved = {p.id: self._resolver.resolve(s, p) for p in s.points}
+            for i, p in enumerate(s.points, 1):
+                resolved[p.id] = self._resolver.resolve(s, p)
+                if not i % 512:
+                    meter.step(i)
         except StudyError as exc:
             self._fail(exc)
+        meter.end()
         groups = self.batches(s.name)
         digests = {b: batches.batch_digest([[p, resolved[p].digest] for p in ids], s) for b, ids in groups.items()}
         used = {r.base for r in resolved.values()}

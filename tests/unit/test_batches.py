@@ -8,6 +8,7 @@ import pytest
 
 from pipelines.core import progress
 from pipelines.planning import batches, plan
+from pipelines.planning.meter import Meter
 from pipelines.studies.study import Point, Study
 from tests.helpers import ROOT
 
@@ -348,3 +349,26 @@ def test_a_damaged_footer_record_reads_every_footer(tmp_path):
     record.write_text("{not json")
     assert batches.Footers(str(record)).recorded(path, "d1", "code").digest == "d1"
     assert batches.Footers(str(record)).recorded(str(tmp_path / "absent.parquet"), "d1", "code") is None
+
+
+def test_the_planner_meter_says_nothing_of_work_shorter_than_its_first_interval(capsys):
+    now = [0.0]
+    meter = Meter("planning study grid: points checked", 1000, clock=lambda: now[0])
+    for done in range(0, 1001, 100):
+        now[0] = done / 1000  # 1 s in all, the first line due at 2 s
+        meter.step(done)
+    meter.end()
+    assert capsys.readouterr().err == ""
+
+
+def test_the_planner_meter_names_the_count_the_rate_and_the_time_left_then_the_time_taken(capsys):
+    now = [0.0]
+    meter = Meter("planning study grid: points checked", 10_000, clock=lambda: now[0])
+    for done in range(0, 10_001, 500):
+        now[0] = done / 1000  # 1000 points/s: 10 s
+        meter.step(done)
+    meter.end()
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0] == "planning study grid: points checked: 2000/10000, 1000/s, ETA 8s"
+    assert lines[1].startswith("planning study grid: points checked: 4000/10000")  # every 2 s
+    assert lines[-1] == "planning study grid: points checked: 10000/10000 in 10.0 s"
