@@ -351,8 +351,12 @@ class Resolved:
         return {"base": self.base, "on_base": self.on_base, "set": [list(kv) for kv in self.values]}
 
 
+# json.dumps(items, sort_keys=True, default=repr) makes this encoder anew per call: a third of a point's digest
+_ENCODER = json.JSONEncoder(sort_keys=True, default=repr)
+
+
 def _digest(items: Any) -> str:
-    return hashlib.sha256(json.dumps(items, sort_keys=True, default=repr).encode()).hexdigest()
+    return hashlib.sha256(_ENCODER.encode(items).encode()).hexdigest()
 
 
 def _has_interpolation(node: Any) -> bool:
