@@ -17,7 +17,7 @@ specific_energy_wh_per_km: {meaning: "energy_kwh per distance_km (Eq. 16); empty
 soc_initial: {unit: "1 (fraction)", meaning: "pack state of charge at the start"}
 soc_final: {unit: "1 (fraction)", meaning: "pack state of charge at the end"}
 soc_drop_charge_ah: {unit: Ah, meaning: "the SOC drop times the pack's capacity: the charge the SOC says was used"}
-range_linear_km_initial: {unit: km, meaning: "linear range R_full x SOC at the start (Eq. 15)"}
+range_linear_km_initial: {unit: km, meaning: "linear range R_full x SOC at the start (Eq. 15); R_full scales with the pack's rated energy"}
 range_linear_km_final: {unit: km, meaning: "linear range R_full x SOC at the end (Eq. 15)"}
 range_energy_km_final: {unit: km, meaning: "energy-based range at the end: remaining OCV energy over specific energy (Eq. 17); empty before its warm-up"}
 speed_error_rms_kmh: {meaning: "RMS of the reference speed less the vehicle's speed over the written steps"}

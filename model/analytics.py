@@ -49,6 +49,13 @@ def remaining_energy_j(soc: np.ndarray, run: RawRun) -> np.ndarray:
     return q * np.maximum(battery.ocv_integral(soc, p) - floor, 0.0)
 
 
+def range_full_km(c: Config) -> float:
+    """R_full of the linear estimator, Eq. (15), for this pack: analytics.range_full_km is the full range of
+    a pack of analytics.range_full_pack_kwh, and another pack's scales with its rated energy, as the paper's
+    Table 6 scales it (77, 95 and 114 km for 4.61, 5.76 and 6.91 kWh)."""
+    return c.analytics.range_full_km * (battery.nominal_energy_kwh(c.battery) / c.analytics.range_full_pack_kwh)
+
+
 def timeseries(run: RawRun, estimates: estimator.Estimates | None = None) -> pd.DataFrame:
     """One row per output step: the paper's nine ports (Sec. V-A) first, then the rest.
 
@@ -69,7 +76,7 @@ def timeseries(run: RawRun, estimates: estimator.Estimates | None = None) -> pd.
         "velocity_kmh": s["speed_mps"] * KMH_PER_MPS,
         "motor_speed_rpm": s["motor_speed_rad_s"] * RPM_PER_RAD_S,
         "soc": s["soc"],
-        "soc_range_km": a.range_full_km * s["soc"],  # Eq. (15)
+        "soc_range_km": range_full_km(run.config) * s["soc"],  # Eq. (15)
         "current_a": s["pack_current_a"],
         "voltage_v": s["pack_voltage_v"],
         "distance_km": distance_km,

@@ -32,7 +32,7 @@ from . import thermal
 from .config import BALANCING_MODES as BALANCING_MODE_NAMES
 from .config import BatteryConfig
 from .jit import as_float, cell_kernel, inline_cell_kernel, inline_kernel, kernel
-from .units import C_PER_AH
+from .units import C_PER_AH, WH_PER_KWH
 
 # What limited the pack current in a step (the `limit` column of the time series).
 LIMIT_NONE = 0
@@ -139,6 +139,21 @@ class PackStep(NamedTuple):
     coolant_heat_j: float  # battery.thermal: what left the cells for the coolant
     t_min_k: float  # after the step: the coldest cell
     t_max_k: float  # and the hottest
+
+
+def nominal_voltage_v(c: BatteryConfig) -> float:
+    """Eq. (12) at nominal cell voltage; it must count the N_s cells in series in each module."""
+    return c.modules_in_series * c.cells_in_series * c.cell.voltage_nominal_v
+
+
+def nominal_capacity_ah(c: BatteryConfig) -> float:
+    """Q_pack = N_p * Q_cell (Sec. VI-C)."""
+    return c.cells_in_parallel * c.cell.capacity_ah
+
+
+def nominal_energy_kwh(c: BatteryConfig) -> float:
+    """The pack's rated energy, its nominal voltage times its capacity (Table 6's E_pack)."""
+    return nominal_voltage_v(c) * nominal_capacity_ah(c) / WH_PER_KWH
 
 
 def params(c: BatteryConfig, dt_max: float) -> PackParams:

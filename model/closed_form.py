@@ -9,23 +9,12 @@ from __future__ import annotations
 
 import math
 
-from . import analytics, driveline, mass, motor, vehicle
+from . import analytics, battery, driveline, mass, motor, vehicle
 from .config import Config
-from .units import KMH_PER_MPS, WH_PER_KWH
+from .units import KMH_PER_MPS
 
 HILL_GRADE_DEG = 15.0  # Table 5's hill
 EQ5_EXAMPLE_GRADE_DEG = 10.0  # the worked example under Eq. (5)
-
-
-def pack_voltage_nominal_v(c: Config) -> float:
-    """Eq. (12) at nominal cell voltage; it must count the N_s cells in series in each module."""
-    b = c.battery
-    return b.modules_in_series * b.cells_in_series * b.cell.voltage_nominal_v
-
-
-def pack_capacity_nominal_ah(c: Config) -> float:
-    """Q_pack = N_p * Q_cell (Sec. VI-C)."""
-    return c.battery.cells_in_parallel * c.battery.cell.capacity_ah
 
 
 def figures(c: Config) -> dict[str, float]:
@@ -35,8 +24,8 @@ def figures(c: Config) -> dict[str, float]:
         c.motor.torque_max_nm, driveline.params(c.driveline), vp.wheel_radius_m
     )  # Eq. (2)
     hill = vehicle.grade_force(math.radians(HILL_GRADE_DEG), vp)  # Eq. (5)
-    v_nom = pack_voltage_nominal_v(c)
-    q_ah = pack_capacity_nominal_ah(c)
+    v_nom = battery.nominal_voltage_v(c.battery)
+    q_ah = battery.nominal_capacity_ah(c.battery)
     return {
         "tractive_force_max_n": tractive,
         "top_speed_kmh": analytics.top_speed_mps(c) * KMH_PER_MPS,
@@ -48,7 +37,7 @@ def figures(c: Config) -> dict[str, float]:
         "hill_margin": tractive / hill,
         "pack_voltage_nominal_v": v_nom,
         "pack_capacity_ah": q_ah,
-        "pack_energy_kwh": v_nom * q_ah / WH_PER_KWH,
+        "pack_energy_kwh": battery.nominal_energy_kwh(c.battery),
         "vehicle_mass_kg": vp.mass_kg,  # with this pack (mass.total_mass_kg)
         "pack_mass_kg": mass.pack_cells(c.battery) * mass.pack_mass_per_cell_kg(c.battery),
     }

@@ -864,10 +864,16 @@ class SimConfig:
 @dataclass
 class AnalyticsConfig:
     range_full_km: float = required(
-        "R_full of the linear estimator, Eq. (15)",
+        "R_full of the linear estimator, Eq. (15), for a pack of range_full_pack_kwh",
         gt=0,
         le=10000.0,
         why="a distance a pack drives: 10,000 km is past any",
+    )
+    range_full_pack_kwh: float = required(
+        "the rated energy of the pack range_full_km is given for; another pack's R_full scales with its own",
+        gt=0,
+        le=10000.0,
+        why="10 MWh is past any vehicle's pack",
     )
     range_warmup_s: float = required(
         "no energy-based range before this time, Eq. (17)", ge=0, le=1000000.0, why="at most the run's length"
