@@ -6,7 +6,8 @@
 
 Removing a study is deleting its ``conf/study/<study>.yaml`` (the next run then drops it from
 ``report/user_studies.md``) and running this, which deletes what the workflow built for it;
-nothing else, and nothing of another study. A study the baseline covers (conf/repro.yaml,
+nothing else, and nothing of another study: a file of ``results/<study>/`` that the workflow does not write
+(a user's notes or analysis) is kept, and named. A study the baseline covers (conf/repro.yaml,
 ``baseline_studies``) is refused unless forced: the check would then miss its files until
 ``python -m pipelines.repro accept --remove <study>`` takes it out of the baseline (or the
 next run rebuilds it, if its study file is still there).
@@ -18,20 +19,25 @@ batches, or report files named for it). The folders of ``results/`` that are no 
 """
 
 import argparse
+import contextlib
 import glob
 import os
 import shutil
 import sys
 
+from model.io import TEMP_SUFFIX
 from pipelines.core.checkout import ROOT
 from pipelines.core.names import NAME, name_problem
 from pipelines.planning.cache import FOLDER as CACHE_FOLDER
 from pipelines.planning.cache import SUFFIX as CACHE_SUFFIX
+from pipelines.planning.plan import POINT_FILES
 from pipelines.repro.baseline import read_baseline_studies
 
 # What names a report file of a study or a decision: report/{tables,figures,figures/data}/<prefix><name>.*
 REPORT_PREFIXES = ("study_", "sensitivity_", "decision_")
 REPORT_FOLDERS = ("report/tables", "report/figures", "report/figures/data")
+# What a batch job writes in a point's folder, whatever the study's outputs
+POINT_NAMES = tuple(sorted({name for names in POINT_FILES.values() for name in names}))
 
 
 def report_files(name: str, workdir: str = ".") -> list[str]:
@@ -51,9 +57,43 @@ def is_study_results(folder: str) -> bool:
     return os.path.isfile(os.path.join(folder, "summary.parquet")) or os.path.isdir(os.path.join(folder, "batches"))
 
 
+def _written(name: str, names: tuple[str, ...], suffix: str = "") -> bool:
+    """Whether a file named `name` is one the workflow writes (one of `names`, or any name ending in `suffix`),
+    or a temporary of one (model/io.py: ``.<name>.<host>.<pid>.<random>.tmp``)."""
+    if name.startswith(".") and name.endswith(TEMP_SUFFIX):
+        name = name[1 : -len(TEMP_SUFFIX)].rsplit(".", 3)[0]
+    return name in names or bool(suffix) and name.endswith(suffix) and not name.startswith(".")
+
+
+def results_entries(study: str, workdir: str = ".") -> tuple[list[str], list[str]]:
+    """What is in ``results/<study>/``, relative to the working directory: the files the workflow writes there
+    (its summary, its batch tables, each point's files) and everything else (a user's notes, an analysis):
+    ``clean`` deletes the first and keeps the second."""
+    top = os.path.join(workdir, "results", study)
+    ours: list[str] = []
+    other: list[str] = []
+    if not is_study_results(top) or os.path.islink(top):
+        return ours, other
+    for entry in sorted(os.listdir(top)):
+        path, rel = os.path.join(top, entry), f"results/{study}/{entry}"
+        if os.path.isdir(path) and not os.path.islink(path):
+            names, suffix = ((), ".parquet") if entry == "batches" else (POINT_NAMES, "")
+            for sub in sorted(os.listdir(path)):
+                plain = os.path.isfile(os.path.join(path, sub)) and not os.path.islink(os.path.join(path, sub))
+                (ours if plain and _written(sub, names, suffix) else other).append(f"{rel}/{sub}")
+        elif os.path.isfile(path) and not os.path.islink(path) and _written(entry, ("summary.parquet",)):
+            ours.append(rel)
+        else:
+            other.append(rel)
+    return ours, other
+
+
 def study_outputs(study: str, workdir: str = ".") -> list[str]:
-    """Every file and folder the workflow wrote for `study` (relative to the working directory) that exists."""
-    candidates = [f"results/{study}"] if is_study_results(os.path.join(workdir, "results", study)) else []
+    """Every file and folder the workflow wrote for `study` (relative to the working directory) that exists:
+    ``results/<study>`` whole if it holds nothing else, else the workflow's files in it one by one."""
+    top = os.path.join(workdir, "results", study)
+    ours, other = results_entries(study, workdir)
+    candidates = [] if not is_study_results(top) else ([f"results/{study}"] if not other else ours)
     candidates += report_files(study, workdir)
     logs = os.path.join(workdir, "results", "logs")
     if os.path.isdir(logs):
@@ -113,7 +153,17 @@ def clean(
                 shutil.rmtree(path)
             else:
                 os.remove(path)
+        _remove_empty_folders(os.path.join(workdir, "results", study))
     return paths
+
+
+def _remove_empty_folders(top: str) -> None:
+    """The folders of results/<study>/ that deleting the workflow's files left empty, and it if it is."""
+    if not os.path.isdir(top) or os.path.islink(top):
+        return
+    for folder, _subfolders, _files in os.walk(top, topdown=False):
+        with contextlib.suppress(OSError):  # not empty: a user's file is in it
+            os.rmdir(folder)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -128,9 +178,12 @@ def main(argv: list[str] | None = None) -> int:
         for study in args.study:  # every name is checked before anything is deleted
             refuse_unknown(study, args.directory, args.conf)
         for study in args.study:
+            kept = results_entries(study, args.directory)[1]
             paths = clean(study, args.directory, args.conf, args.force, args.dry_run)
             verb = "would delete" if args.dry_run else "deleted"
             print("\n".join(f"{verb} {p}" for p in paths) or f"{study}: nothing to delete")
+            for p in kept:
+                print(f"{'would keep' if args.dry_run else 'kept'} {p}: not a file the workflow writes")
             for kind in ("study", "decision"):
                 path = os.path.join(args.conf, kind, f"{study}.yaml")
                 if os.path.exists(path):

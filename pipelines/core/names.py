@@ -17,6 +17,7 @@ RESERVED = {
     "logs": "every job's log (results/logs/<rule>/)",
     "validation": "the validations against measured tests (results/validation/<name>/)",
     "batches": "a study's batch tables (results/<study>/batches/)",
+    "examples": "the figures of docs/examples/first_look.py (results/examples/)",
 }
 
 

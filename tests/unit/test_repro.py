@@ -668,3 +668,50 @@ def test_the_ignore_block_is_rewritten_in_place_keeping_the_rest_of_gitignore(tm
     lines = path.read_text().splitlines()
     assert lines[0] == "/results/*" and lines.count(ignore.BEGIN) == 1
     assert "!/report/**/study_mine.*" in lines
+
+
+def test_clean_keeps_a_users_own_files_in_a_studys_results_folder_and_names_them(tmp_path, capsys):
+    from model.io import temporary_name
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)
+    work = tmp_path / "work"
+    top = work / "results" / "mine"
+    (top / "batches").mkdir(parents=True)
+    (top / "summary.parquet").write_text("x")
+    (top / temporary_name("summary.parquet")).write_text("half")
+    (top / "batches" / "0.parquet").write_text("x")
+    (top / "batches" / "notes.txt").write_text("a user's")
+    (top / "p=1").mkdir()
+    (top / "p=1" / "timeseries.parquet").write_text("x")
+    (top / "p=1" / "config.yaml").write_text("x")
+    (top / "my_analysis.csv").write_text("a user's")
+    (top / "my_dir").mkdir()
+    (top / "my_dir" / "a.txt").write_text("a user's")
+    assert clean.main(["mine", "-d", str(work), "--conf", str(conf)]) == 0
+    left = sorted(str(p.relative_to(top)) for p in top.rglob("*"))
+    assert left == ["batches", "batches/notes.txt", "my_analysis.csv", "my_dir", "my_dir/a.txt"]
+    out = capsys.readouterr().out
+    assert "kept results/mine/my_analysis.csv: not a file the workflow writes" in out
+    assert "kept results/mine/batches/notes.txt" in out and "deleted results/mine/summary.parquet" in out
+
+
+def test_clean_dry_run_says_what_it_would_keep_and_deletes_nothing(tmp_path, capsys):
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)
+    top = tmp_path / "work" / "results" / "mine"
+    top.mkdir(parents=True)
+    (top / "summary.parquet").write_text("x")
+    (top / "my_analysis.csv").write_text("a user's")
+    assert clean.main(["mine", "-n", "-d", str(tmp_path / "work"), "--conf", str(conf)]) == 0
+    out = capsys.readouterr().out
+    assert "would delete results/mine/summary.parquet" in out
+    assert "would keep results/mine/my_analysis.csv" in out
+    assert (top / "summary.parquet").exists()
+
+
+def test_no_study_may_take_the_examples_folder_of_the_docs_notebook():
+    from pipelines.core.names import name_problem
+
+    assert "is taken: results/examples/" in name_problem("examples")
