@@ -2,7 +2,7 @@
 
     python benchmarks/quick_start.py [--cold]
 
-Runs ``snakemake --cores 2 report/figures/fig2_velocity.png`` in a scratch working directory (so
+Runs ``snakemake --cores 2 --force report/figures/fig2_velocity.png`` in a scratch working directory (so
 nothing of the checkout's results/ or report/ is touched) and prints its wall time beside the 60 s
 target, the CPU of snakemake and its jobs, the load average before and after (the machine may be
 shared: a figure measured under load is slower than the machine's own), and where the time went:
@@ -42,7 +42,7 @@ def main() -> int:
         if args.cold:
             env["NUMBA_CACHE_DIR"] = os.path.join(work, "numba_cache")
         cmd = [sys.executable, "-m", "snakemake", "-s", os.path.join(ROOT, "Snakefile"), "-d", work]
-        cmd += ["--cores", "2", TARGET]
+        cmd += ["--cores", "2", "--force", TARGET]
         load_before = os.getloadavg()[0]
         start = time.time()
         run = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
