@@ -139,7 +139,7 @@ def parse_axis(path: str, key: str, raw: Any, check_count: Callable[[int], None]
     counted arithmetically), so that a typo of a few characters cannot take minutes and all memory.
     """
     from hydra.core.override_parser.overrides_parser import OverridesParser
-    from hydra.core.override_parser.types import QuotedString
+    from hydra.core.override_parser.types import QuotedString, RangeSweep
 
     where = f"{path}: axes.{key}"
     if raw is None or (isinstance(raw, (str, list)) and len(raw) == 0):
@@ -156,6 +156,8 @@ def parse_axis(path: str, key: str, raw: Any, check_count: Callable[[int], None]
         if override.is_sweep_override():
             if not override.is_discrete_sweep():
                 raise StudyError(f"{where}={raw!r}: expected discrete values (a,b,c / range / choice), not an interval")
+            if isinstance(override.value(), RangeSweep) and not override.value().step:
+                raise StudyError(f"{where}={raw!r}: a range() with a step of 0; expected a step that is not 0")
             count = sweep_length(override.value())
             if count is not None and check_count is not None:
                 check_count(count)
@@ -226,6 +228,8 @@ def check_value(where: str, value: Any, key: str | None = None) -> None:
     named path: its id is made safe by id_value)."""
     if isinstance(value, (dict, list)):
         raise StudyError(f"{where}: value {value!r} is a {type(value).__name__}; expected a scalar per point")
+    if isinstance(value, float) and not math.isfinite(value):
+        raise StudyError(f"{where}: value {value!r}; expected a finite number")
     text = format_value(value)
     if is_path_key(key):
         if not isinstance(value, str) or not value or "\0" in value or "$" in value:

@@ -185,6 +185,10 @@ def test_a_scenario_axis_runs_each_point_in_its_scenario(conf):
         ("axes:\n  motor: pmsm_8p4kw, nope\n", "axes.motor='nope': no file conf/motor/nope.yaml"),
         ("axes:\n  vehicle: 1, 2\n", "axes.vehicle=1: no file conf/vehicle/1.yaml"),
         ("axes:\n  vehicle.mass_kg: interval(200, 300)\n", "expected discrete values"),
+        ("axes:\n  driveline.gear_ratio: range(6, 11, 0)\n", "a range() with a step of 0"),
+        ("axes:\n  driveline.gear_ratio: range(6.0, 11.0, 0.0)\n", "a range() with a step of 0"),
+        ("axes:\n  vehicle.mass_kg: nan, 260\n", "axes.vehicle.mass_kg: value nan; expected a finite number"),
+        ("axes:\n  vehicle.mass_kg: [260, .inf]\n", "axes.vehicle.mass_kg: value inf; expected a finite number"),
         ("axes:\n  vehicle.mass_kg: 240, 240\n", "repeated value(s) ['240']"),
         (
             "mode: zip\naxes:\n  driveline.gear_ratio: 6, 7\n  vehicle.mass_kg: 1, 2, 3\n",
