@@ -111,21 +111,35 @@ except ConfigError as exc:
 # before the DAG is built. Snakemake does not rebuild a missing file whose consumers are up to date, so
 # the removed ones, and what the report is built from that is missing (a study cleaned, a summary
 # deleted by hand), are inputs of rule all as well: the plain call that finds them rebuilds them and all
-# downstream (pipelines/planning/plan.py). By the main process only: a job's own Snakemake (on a cluster node)
-# would read every output's footer again, per job, while others write.
+# downstream (pipelines/planning/plan.py); a call with targets rebuilds them where its targets need them.
+# Rule all's input function says what it rebuilds, so a call with targets, which has no rule all, does not
+# claim to. By the main process only: a job's own Snakemake (on a cluster node) would read every output's
+# footer again, per job, while others write.
 REBUILD = []
 if workflow.is_main_process:
     try:
         for path, why in remove_damaged(existing_outputs(list(PLAN.studies)), record=READABLE_OUTPUTS):
-            print(f"removed a damaged output, this call rebuilds it: {path} ({why})", file=sys.stderr)
+            print(
+                f"removed a damaged output: {path} ({why}); a call of the whole workflow (no target) "
+                "rebuilds it, as does a call that names it",
+                file=sys.stderr,
+            )
             REBUILD.append(path)
     except DamagedOutput as exc:
         sys.exit(f"Output error: {exc}")
-    _missing = [p for p in missing_report_inputs(PLAN) if p not in REBUILD]
-    if _missing:
-        _shown = ", ".join(_missing[:3]) + (f" and {len(_missing) - 3} more" if len(_missing) > 3 else "")
-        print(f"missing under report/README.md, this call rebuilds them: {_shown}", file=sys.stderr)
-        REBUILD += _missing
+    REBUILD += [p for p in missing_report_inputs(PLAN) if p not in REBUILD]
+_SAID = []
+
+
+def rebuilt_by_all(_wildcards):
+    """REBUILD, said once: rule all is in the DAG, so this call builds the whole workflow."""
+    if REBUILD and not _SAID:
+        _shown = ", ".join(REBUILD[:3]) + (f" and {len(REBUILD) - 3} more" if len(REBUILD) > 3 else "")
+        print(f"missing or removed, this call rebuilds them: {_shown}", file=sys.stderr)
+        _SAID.append(True)
+    return REBUILD
+
+
 # Software for every rule: the pinned environment (used with --use-conda).
 ENV = os.path.join(ROOT, "pipelines", "envs", "pipeline.yaml")
 # What every job but the batches' asks a cluster for (profiles/slurm/): conf/sweep.yaml's jobs, measured.
@@ -183,7 +197,7 @@ rule all:
         "report/README.md",
         "report/provenance.md",
         # damaged outputs removed above, and report inputs found missing: rebuilt by this call
-        REBUILD,
+        rebuilt_by_all,
         # the sensitivity studies of the report (pipelines/rules/sensitivity.smk)
         [
             f"report/{kind}/sensitivity_{name}.{ext}"

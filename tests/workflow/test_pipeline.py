@@ -288,9 +288,8 @@ def test_a_damaged_output_is_removed_and_rebuilt_by_the_next_run(built):
     rerun = snakemake(work, "results/series/summary.parquet", conf=conf)
     assert rerun.returncode == 0, rerun.stderr
     for path in damaged:
-        assert f"removed a damaged output, this call rebuilds it: {path.relative_to(work)} (" in rerun.stderr, (
-            rerun.stderr
-        )
+        assert f"removed a damaged output: {path.relative_to(work)} (" in rerun.stderr, rerun.stderr
+    assert "this call rebuilds" not in rerun.stderr  # a call with a target has no rule all to rebuild all
     pq.read_metadata(point / "timeseries.parquet")
     assert "mass_kg: 250.0" in (point / "config.yaml").read_text()
     assert list(pd.read_parquet(work / "results" / "series" / "summary.parquet")["vehicle.mass_kg"]) == [250]

@@ -75,7 +75,8 @@ def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then
     summary.write_bytes(summary.read_bytes()[:300])
     rerun = snakemake(build, conf=short_conf)
     assert rerun.returncode == 0, rerun.stderr
-    assert "removed a damaged output, this call rebuilds it: results/vehicle_mass/summary.parquet" in rerun.stderr
+    assert "removed a damaged output: results/vehicle_mass/summary.parquet" in rerun.stderr
+    assert "missing or removed, this call rebuilds them: results/vehicle_mass/summary.parquet" in rerun.stderr
     assert pd.read_parquet(summary)["vehicle.mass_kg"].tolist() == [240, 255, 270, 285, 300]
     assert repro.check(s, rebuild=False).passed
 
@@ -98,7 +99,7 @@ def test_a_users_study_is_reported_without_moving_the_baseline_then_removed_then
     assert clean.main(["mine", "-d", str(build), "--conf", str(short_conf)]) == 0
     rerun = snakemake(build, conf=short_conf)
     assert rerun.returncode == 0, rerun.stderr
-    assert "missing under report/README.md, this call rebuilds them: report/tables/study_mine.md" in rerun.stderr
+    assert "missing or removed, this call rebuilds them: report/tables/study_mine.md" in rerun.stderr
     assert (build / "results" / "mine" / "summary.parquet").exists()
     assert (build / "report" / "figures" / "study_mine.png").exists()
 
