@@ -19,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 from . import ConfigError, RunCheckError, columns, simulate
 from .analytics import objective_value
 from .config import register
-from .configure import refuse_moved
+from .configure import compose, refuse_moved, to_config, with_value
 from .io import write_json, write_parquet
 from .schema import check_encoding
 
@@ -64,10 +64,11 @@ def main(cfg: DictConfig) -> float:
     """Run one config; return its objective (a summary figure, conf/config.yaml objective), for a sweeper."""
     out = HydraConfig.get().runtime.output_dir
     try:
+        c = to_config(cfg)  # a missing or bad value named first, before the probe below reads the config
         # the objective's key is checked on a one-step run first, so that a typo costs milliseconds, not the run
-        probe = OmegaConf.merge(cfg, {"sim": {"duration_s": cfg.sim.dt_s, "output_dt_s": cfg.sim.dt_s}})
+        probe = with_value(with_value(c, "sim.duration_s", c.sim.dt_s), "sim.output_dt_s", c.sim.dt_s)
         objective_value(simulate(probe).summary, cfg.objective.key, cfg.objective.direction)
-        result = simulate(cfg)
+        result = simulate(c)
     except ConfigError as exc:
         log.error("invalid configuration: %s", exc)
         sys.exit(2)
@@ -125,6 +126,9 @@ if __name__ == "__main__":
     try:
         refuse_moved(a for a in sys.argv[1:] if not a.startswith("-"))  # before Hydra's "Could not override"
         check_encoding(CONF_DIR)  # Hydra reads conf/ itself, and its UnicodeDecodeError names no file
+        if not any(a.startswith("-") for a in sys.argv[1:]):  # one run, no sweep and no flag of Hydra's
+            # a bad key or option named as the Python API names it, not by Hydra's "Could not override"
+            compose([a for a in sys.argv[1:] if not a.lstrip("+~").startswith(("hydra.", "hydra/"))])
     except ConfigError as exc:
         sys.exit(f"invalid configuration: {exc}")
     main()

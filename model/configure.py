@@ -610,9 +610,9 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
     ------
     ConfigError
         A key that no file gives (a line deleted from a group file), naming the key and the file it belongs in.
-    hydra.errors.ConfigCompositionException
-        An override of a key that is not in the config (Hydra suggests ``+key=value``), or a group option
-        without its file.
+    ConfigError
+        An override of a key that is not in the config, or a group option without its file, naming the
+        closest key or option (a ConfigError and a ``hydra.errors.ConfigCompositionException``).
     hydra.errors.OverrideParseException
         An override that is not in Hydra's override grammar.
 
@@ -625,8 +625,7 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
     >>> model.compose(["vehicle.mas_kg=285"])
     Traceback (most recent call last):
     ...
-    hydra.errors.ConfigCompositionException: Could not override 'vehicle.mas_kg'.
-    To append to your config use +vehicle.mas_kg=285
+    model.CompositionError: vehicle.mas_kg: not a config key (did you mean vehicle.mass_kg?); ...
     """
     import os
 
@@ -637,15 +636,92 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
 
     refuse_moved(overrides or ())
     config_dir = config_dir or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
+    for override in overrides or ():
+        group, _, option = override.partition("=")
+        if option.startswith("schema_") and os.path.isdir(os.path.join(config_dir, *group.split("."))):
+            raise ConfigError(
+                f"{override}: {option} is the {group} group's schema, not an option; expected one of "
+                f"{group_options(config_dir, group)}"
+            )
     try:
         cfg, choices = composition.compose(config_dir, list(overrides or []))
     except UnicodeDecodeError:
         check_encoding(config_dir)  # Hydra's error names no file: this names the first that is not UTF-8
         raise
     except ConfigCompositionException as exc:
-        unknown = _unknown_group_key(exc, config_dir)
+        unknown = _unknown_group_key(exc, config_dir) or _unknown_override(exc, list(overrides or []), config_dir)
         if unknown is None:
             raise
         raise unknown from None
     _check_missing(cfg, choices)  # a line deleted from a group file: named here, not as a fallback
     return cfg
+
+
+@functools.cache
+def _composition_error() -> type:
+    """The error of an override Hydra could not compose (a key not in the config, a group option with no
+    file), named as a ConfigError is and still a ConfigCompositionException, as Hydra raised it. Made on
+    first use: checking a config imports no Hydra."""
+    from hydra.errors import ConfigCompositionException
+
+    return type("CompositionError", (ConfigError, ConfigCompositionException), {"__module__": "model"})
+
+
+def group_options(config_dir: str, group: str) -> list[str]:
+    """The options of a config group: its folder's YAML files, less the schemas' own (schema_*)."""
+    import os
+
+    folder = os.path.join(config_dir, *group.split("."))
+    names = os.listdir(folder) if os.path.isdir(folder) else []
+    return sorted(f[:-5] for f in names if f.endswith(".yaml") and not f.startswith("schema_"))
+
+
+def _unknown_override(exc: Exception, overrides: list[str], config_dir: str) -> ConfigError | None:
+    """Hydra's "Could not override 'k'" (a key not in the config) and "Could not find 'group/option'" (a
+    group option with no file) as a ConfigError naming the key, the closest known key and every known one."""
+    import difflib
+    import re
+
+    text = str(exc)
+    missing = re.search(r"Could not find '([^']+)/([^']+)'", text)
+    if missing:
+        group, option = missing.group(1).replace("/", "."), missing.group(2)
+        options = group_options(config_dir, group)
+        close = difflib.get_close_matches(option, options, n=1)
+        return _composition_error()(
+            f"{group}={option}: no file conf/{group.replace('.', '/')}/{option}.yaml"
+            + (f" (did you mean {group}={close[0]}?)" if close else "")
+            + f"; expected one of {options}"
+        )
+    unknown = re.match(r"Could not override '([^']+)'", text)
+    if not unknown:
+        return None
+    key = unknown.group(1)
+    rest = [o for o in overrides if override_key(o) != key]
+    try:
+        node = compose(rest, config_dir=config_dir)
+    except Exception:  # the rest does not compose either: Hydra's own words
+        return None
+    parts = key.split(".")
+    depth = 0
+    while depth < len(parts) and isinstance(node, DictConfig) and parts[depth] in node:
+        node = node[parts[depth]]  # down to the first part of the key that the config lacks
+        depth += 1
+    if depth == len(parts) or not isinstance(node, DictConfig):
+        return None
+    prefix = ".".join(parts[:depth]) + "." if depth else ""
+    name, known = parts[depth], sorted(str(k) for k in node)
+    close = difflib.get_close_matches(name, known, n=1)
+    # a key of another option of the group (cycle.path of cycle=csv_file on a breakpoints cycle)
+    group = prefix[:-1]
+    elsewhere = sorted(
+        f"{group}.{OPTIONS[group][0]}={option}"
+        for option, schema in OPTIONS.get(group, ("", {}))[1].items()
+        if name in {f.name for f in dataclasses.fields(schema)}
+    )
+    return _composition_error()(
+        f"{prefix}{name}: not a config key"
+        + (f" here; a key of {', '.join(elsewhere)}" if elsewhere else "")
+        + (f" (did you mean {prefix}{close[0]}?)" if close and not elsewhere else "")
+        + f"; expected one of {[prefix + k for k in known]} (a key of your own: +{key}=...)"
+    )

@@ -2,7 +2,8 @@
 
 ``model.simulate(cfg).plot()`` (PyBaMM's ``sim.plot()``, FASTSim's demo plots): a figure of six panels
 against time from the run's timeseries, returned, and written where a path is given. The paper's seven
-scopes, with its values beside ours, are the report's (``snakemake --cores 2 --force report/figures/fig2_velocity.png``).
+scopes, with its values beside ours, are the report's
+(``snakemake --cores 2 --force report/figures/fig2_velocity.png``).
 """
 
 from __future__ import annotations

@@ -9,6 +9,7 @@ from omegaconf import OmegaConf
 
 from model import composition
 from model.configure import compose
+from model.schema import ConfigError
 from tests.helpers import ROOT, nodes
 
 CONF = os.path.join(ROOT, "conf")
@@ -77,10 +78,8 @@ def test_a_dict_on_a_group_is_a_value_merged_as_hydra_merges_it():
 @pytest.mark.parametrize(
     "overrides, error",
     [
-        (["vehicle.mas_kg=285"], ConfigCompositionException),  # no such key: Hydra suggests +key=value
         (["vehicle.mass_kg=heavy"], ConfigCompositionException),  # not a float
         (["+vehicle.mass_kg=285"], ConfigCompositionException),  # added where a key is
-        (["motor=no_such_motor"], ConfigCompositionException),
         (["vehicle.mass_kg=[1,"], OverrideParseException),
         (["~objective.direction"], ConfigCompositionException),  # a schema's key cannot be deleted
         (["vehicle.mass_kg=1,2"], ConfigCompositionException),  # a sweep: Hydra alone refuses it
@@ -92,6 +91,28 @@ def test_a_bad_override_raises_what_hydra_raises(overrides, error):
     with pytest.raises(error) as hydra:
         composition.hydra_compose(CONF, overrides)
     assert str(ours.value) == str(hydra.value)
+
+
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        (["vehicle.mas_kg=285"], "vehicle.mas_kg: not a config key (did you mean vehicle.mass_kg?); expected one of"),
+        (["battery.cel.capacity_ah=3"], "battery.cel: not a config key (did you mean battery.cell?)"),
+        (["motor=no_such_motor"], "motor=no_such_motor: no file conf/motor/no_such_motor.yaml; expected one of"),
+        (["cycle.path=a.csv"], "cycle.path: not a config key here; a key of cycle.source=csv, cycle.source=mat"),
+    ],
+)
+def test_an_unknown_key_or_option_is_named_with_the_closest_known_one_and_is_still_hydras_error(overrides, message):
+    with pytest.raises(ConfigError) as err:
+        compose(overrides)
+    assert isinstance(err.value, ConfigCompositionException)
+    assert message in str(err.value), str(err.value)
+    assert "schema_" not in str(err.value)
+
+
+def test_a_groups_schema_file_is_refused_as_an_option_naming_the_options():
+    with pytest.raises(ConfigError, match=r"cycle=schema_csv: schema_csv is the cycle group's schema, not an option"):
+        compose(["cycle=schema_csv"])
 
 
 def test_a_changed_file_of_the_tree_is_composed_again(tmp_path):

@@ -114,3 +114,18 @@ def test_the_example_notebook_runs_and_writes_its_figures(tmp_path):
         "acceleration.png",
         "reference.png",
     ]
+
+
+@pytest.mark.parametrize(
+    "override, message",
+    [
+        ("cycle=csv_file", "invalid configuration: cycle.path: missing in conf/cycle/csv_file.yaml"),
+        ("vehicle.mass=250", "invalid configuration: vehicle.mass: not a config key (did you mean vehicle.mass_kg?)"),
+        ("cycle=wltp", "invalid configuration: cycle=wltp: no file conf/cycle/wltp.yaml; expected one of"),
+    ],
+)
+def test_a_bad_run_is_refused_naming_the_key_without_a_traceback(tmp_path, override, message):
+    proc = app(tmp_path / "run", override)
+    assert proc.returncode != 0
+    assert message in proc.stderr, proc.stderr
+    assert "Traceback" not in proc.stderr and "HYDRA_FULL_ERROR" not in proc.stderr, proc.stderr
