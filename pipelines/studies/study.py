@@ -628,15 +628,27 @@ def data_files(cfg) -> list[str]:
 
 
 def check_cycle_file(study: Study, point: Point, cfg) -> None:
-    """A point's cycle file exists, found as the job will find it (model/cycle.py), not when its job runs."""
+    """A point's cycle file exists, found as the job will find it (model/cycle.py), and a logged drive's (a
+    csv or mat cycle) reads as one: its time increasing, its speeds finite. Here, not when its job runs, where
+    a bad file would fail its whole batch."""
     from model.io import data_path
+    from model.schema import ConfigError
 
     source, path = cfg.cycle.source, _cycle_file(cfg)
-    if path is None or os.path.exists(data_path(path)):
+    if path is None:
         return
     name = "cycle.track.path" if source == "track" else "cycle.path"
     key = f"{study.section(name)}.{name}" if name in {**study.fixed, **point.values} else name
-    raise StudyError(
-        f"{study.path}: point {point.id}: {key}={path!r} (cycle.source={source}): no such file; expected a "
-        f"path that is absolute, relative to the working directory ({os.getcwd()}) or to the project root ({ROOT})"
-    )
+    if not os.path.exists(data_path(path)):
+        raise StudyError(
+            f"{study.path}: point {point.id}: {key}={path!r} (cycle.source={source}): no such file; expected a path "
+            f"that is absolute, relative to the working directory ({os.getcwd()}) or to the project root ({ROOT})"
+        )
+    if source in ("csv", "mat"):
+        from model import cycle
+
+        try:
+            cycle.from_config(cfg.cycle)
+            cycle.grade_table(cfg.cycle)
+        except ConfigError as exc:
+            raise StudyError(f"{study.path}: point {point.id} ({key}): {exc}") from None

@@ -263,6 +263,14 @@ def test_a_missing_cycle_file_is_refused_naming_the_point_and_key(conf):
     ), message
 
 
+def test_a_logged_drive_whose_time_goes_back_is_refused_before_any_job_naming_the_point_and_line(conf, tmp_path):
+    (tmp_path / "good.csv").write_text("time_s,speed_kmh\n0,0\n1,5\n2,10\n")
+    (tmp_path / "bad.csv").write_text("time_s,speed_kmh\n0,0\n2,5\n1,10\n")
+    message = refused(conf, f"axes:\n  cycle: csv_file\n  cycle.path: [{tmp_path}/good.csv, {tmp_path}/bad.csv]\n")
+    assert "point cycle=csv_file,cycle.path=bad.csv-" in message and "(axes.cycle.path)" in message, message
+    assert "time must increase, but line 4 has time_s=1 after 2 on line 3" in message, message
+
+
 def test_a_missing_cycle_file_set_by_the_scenario_is_refused(conf):
     scenario = conf / "scenario" / "reference.yaml"
     scenario.write_text(
@@ -280,7 +288,7 @@ def test_a_cycle_file_is_found_relative_to_the_working_directory_or_the_project_
     scenario = conf / "scenario" / "reference.yaml"  # any file of the checkout, by its path from the root
     scenario.write_text(
         scenario.read_text()
-        + "defaults:\n  - override /cycle: csv_file\ncycle:\n  source: csv\n  path: conf/cycle/atv_competition.yaml\n"
+        + "defaults:\n  - override /cycle: csv_file\ncycle:\n  source: csv\n  path: conf/cycle/data/ece15.csv\n"
     )
     write_study(conf, "in_checkout", "scenario: reference\naxes: {}\n")
     s, _ = load(conf)
