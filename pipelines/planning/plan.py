@@ -35,6 +35,7 @@ from pipelines.studies.study import (
     StudyError,
     available,
     flatten,
+    refuse_other_suffixes,
     sweep_settings,
 )
 
@@ -442,6 +443,7 @@ class Plan:
         from model.schema import check_encoding
 
         check_encoding(conf_dir)  # before any file is parsed: Hydra's own reads would fail naming none
+        refuse_other_suffixes(conf_dir)
         folder = os.path.join(conf_dir, "study")
         memo = cache.memo if cache is not None else (lambda kind, name, deps, compute: compute())
         # what a study file's reading depends on besides it: the point limit, which groups and scenarios exist

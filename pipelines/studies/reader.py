@@ -24,6 +24,7 @@ from pipelines.studies.study import (
     expand,
     grid_size,
     parse_axis,
+    refuse_other_suffixes,
     sweep_settings,
 )
 
@@ -221,6 +222,7 @@ def load(conf_dir: str) -> tuple[dict[str, Study], dict[str, dict[str, str]]]:
     True
     """
     folder = os.path.join(conf_dir, "study")
+    refuse_other_suffixes(conf_dir)
     names = available(conf_dir, "study")
     resolver = Resolver(conf_dir)
     studies, configs = {}, {}

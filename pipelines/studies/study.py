@@ -325,6 +325,18 @@ def check_size(path: str, count: int, max_points: int | None, limit: int) -> Non
         )
 
 
+def refuse_other_suffixes(conf_dir: str, groups: tuple[str, ...] = ("study", "decision")) -> None:
+    """A study or decision file named *.yml would be left out without a word: it is refused, naming it."""
+    for group in groups:
+        folder = os.path.join(conf_dir, group)
+        for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else ():
+            if name.endswith(".yml"):
+                raise StudyError(
+                    f"{os.path.join('conf', group, name)}: a {group} file is read only as <name>.yaml; "
+                    f"expected {name[:-4]}.yaml"
+                )
+
+
 def available(conf_dir: str, group: str) -> list[str]:
     """The options of a config group: the YAML files of conf/<group>/."""
     folder = os.path.join(conf_dir, group)

@@ -250,6 +250,12 @@ def test_yaml_aliases_in_a_study_file_are_refused_before_they_expand(conf):
     assert "line 1: alias *a0; expected no YAML aliases in a study file" in message, message
 
 
+def test_a_study_file_named_yml_is_refused_not_left_out(conf):
+    (conf / "study" / "mine.yml").write_text("description: x\nscenario: reference\naxes: {}\n")
+    with pytest.raises(StudyError, match=r"conf/study/mine.yml: a study file is read only as <name>.yaml; "):
+        load(conf)
+
+
 def test_a_syntax_error_names_the_study_file_as_in_conf(conf):
     message = refused(conf, "axes: [\n")
     assert "not valid YAML" in message, message
