@@ -252,8 +252,10 @@ def test_yaml_aliases_in_a_study_file_are_refused_before_they_expand(conf):
 
 def test_a_study_file_named_yml_is_refused_not_left_out(conf):
     (conf / "study" / "mine.yml").write_text("description: x\nscenario: reference\naxes: {}\n")
+    from pipelines.planning.plan import Plan
+
     with pytest.raises(StudyError, match=r"conf/study/mine.yml: a study file is read only as <name>.yaml; "):
-        load(conf)
+        Plan.load(str(conf))
 
 
 def test_a_syntax_error_names_the_study_file_as_in_conf(conf):
