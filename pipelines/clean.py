@@ -14,8 +14,9 @@ next run rebuilds it, if its study file is still there).
 
 Only a name that is a study or a decision is taken: one with a file in ``conf/study/`` or
 ``conf/decision/``, or whose outputs are a study's (``results/<name>/`` holding a summary or
-batches, or report files named for it). The folders of ``results/`` that are no study's
-(``runs``, ``logs``, ...: pipelines/core/names.py) are refused by name.
+batches, report files named for it, or job logs of a run that failed before any result). The
+folders of ``results/`` that are no study's (``runs``, ``logs``, ...: pipelines/core/names.py) are
+refused by name.
 """
 
 import argparse
@@ -95,15 +96,22 @@ def study_outputs(study: str, workdir: str = ".") -> list[str]:
     ours, other = results_entries(study, workdir)
     candidates = [] if not is_study_results(top) else ([f"results/{study}"] if not other else ours)
     candidates += report_files(study, workdir)
-    logs = os.path.join(workdir, "results", "logs")
-    if os.path.isdir(logs):
-        for rule in sorted(os.listdir(logs)):  # results/logs/<rule>/<study>/ and results/logs/<rule>/<study>[.kind].log
-            candidates.append(f"results/logs/{rule}/{study}")
-            pattern = os.path.join(glob.escape(os.path.join(logs, rule)), f"{glob.escape(study)}.*log")
-            candidates += sorted(os.path.relpath(p, workdir) for p in glob.glob(pattern))
+    candidates += _logs(study, workdir)
     # its plan and its file's reading kept for the next call (pipelines/planning/cache.py)
     candidates += [os.path.join(CACHE_FOLDER, kind, f"{study}{CACHE_SUFFIX}") for kind in ("plan", "study")]
     return [c for c in dict.fromkeys(candidates) if os.path.lexists(os.path.join(workdir, c))]
+
+
+def _logs(study: str, workdir: str) -> list[str]:
+    """A study's job logs that exist: results/logs/<rule>/<study>/ and results/logs/<rule>/<study>[.kind].log (a
+    run that failed before any result leaves only these)."""
+    logs = os.path.join(workdir, "results", "logs")
+    found = []
+    for rule in sorted(os.listdir(logs)) if os.path.isdir(logs) else ():
+        found.append(f"results/logs/{rule}/{study}")
+        pattern = os.path.join(glob.escape(os.path.join(logs, rule)), f"{glob.escape(study)}.*log")
+        found += sorted(os.path.relpath(p, workdir) for p in glob.glob(pattern))
+    return [f for f in found if os.path.lexists(os.path.join(workdir, f))]
 
 
 def refuse_unknown(name: str, workdir: str, conf_dir: str) -> None:
@@ -116,14 +124,14 @@ def refuse_unknown(name: str, workdir: str, conf_dir: str) -> None:
     files = [os.path.join(conf_dir, kind, f"{name}.yaml") for kind in ("study", "decision")]
     if any(os.path.isfile(f) for f in files):
         return
-    if is_study_results(os.path.join(workdir, "results", name)) or report_files(name, workdir):
+    if is_study_results(os.path.join(workdir, "results", name)) or report_files(name, workdir) or _logs(name, workdir):
         return
     known = sorted(
         {os.path.splitext(f)[0] for kind in ("study", "decision") for f in _yaml_files(os.path.join(conf_dir, kind))}
     )
     raise ValueError(
-        f"{name}: not a study or a decision: no {files[0]} nor {files[1]}, and no results/{name}/ of a study nor "
-        f"report files of one in {os.path.abspath(workdir)}; expected one of {known}"
+        f"{name}: not a study or a decision: no {files[0]} nor {files[1]}, and no results/{name}/ of a study, "
+        f"report files or job logs of one in {os.path.abspath(workdir)}; expected one of {known}"
     )
 
 

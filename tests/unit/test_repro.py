@@ -715,3 +715,14 @@ def test_no_study_may_take_the_examples_folder_of_the_docs_notebook():
     from pipelines.core.names import name_problem
 
     assert "is taken: results/examples/" in name_problem("examples")
+
+
+def test_clean_takes_a_study_whose_file_is_gone_and_whose_failed_run_left_only_logs(tmp_path):
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)
+    work = tmp_path / "work"
+    (work / "results" / "logs" / "simulate_batch" / "gone").mkdir(parents=True)
+    (work / "results" / "logs" / "simulate_batch" / "gone" / "all.log").write_text("Traceback ...")
+    assert clean.main(["gone", "-d", str(work), "--conf", str(conf)]) == 0
+    assert not (work / "results" / "logs" / "simulate_batch" / "gone").exists()
