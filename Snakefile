@@ -64,6 +64,7 @@ from pipelines.planning.plan import (
     existing_outputs,
     measurement_plan,
     missing_report_inputs,
+    rebuilt_by_all,
     remove_damaged,
 )
 from pipelines.core.paths import figure_data_path
@@ -128,18 +129,6 @@ if workflow.is_main_process:
     except DamagedOutput as exc:
         sys.exit(f"Output error: {exc}")
     REBUILD += [p for p in missing_report_inputs(PLAN) if p not in REBUILD]
-_SAID = []
-
-
-def rebuilt_by_all(_wildcards):
-    """REBUILD, said once: rule all is in the DAG, so this call builds the whole workflow."""
-    if REBUILD and not _SAID:
-        _shown = ", ".join(REBUILD[:3]) + (f" and {len(REBUILD) - 3} more" if len(REBUILD) > 3 else "")
-        print(f"missing or removed, this call rebuilds them: {_shown}", file=sys.stderr)
-        _SAID.append(True)
-    return REBUILD
-
-
 # Software for every rule: the pinned environment (used with --use-conda).
 ENV = os.path.join(ROOT, "pipelines", "envs", "pipeline.yaml")
 # What every job but the batches' asks a cluster for (profiles/slurm/): conf/sweep.yaml's jobs, measured.
@@ -197,7 +186,7 @@ rule all:
         "report/README.md",
         "report/provenance.md",
         # damaged outputs removed above, and report inputs found missing: rebuilt by this call
-        rebuilt_by_all,
+        rebuilt_by_all(REBUILD),
         # the sensitivity studies of the report (pipelines/rules/sensitivity.smk)
         [
             f"report/{kind}/sensitivity_{name}.{ext}"

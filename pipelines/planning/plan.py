@@ -49,6 +49,7 @@ __all__ = [
     "READABLE_OUTPUTS",
     "DamagedOutput",
     "missing_report_inputs",
+    "rebuilt_by_all",
     "DAMAGED_FIX",
     "existing_outputs",
     "POINT_FILES",
@@ -163,6 +164,22 @@ def missing_report_inputs(plan: Plan) -> list[str]:
         return []
     files = [f for v in plan.report_inputs().values() for f in ([v] if isinstance(v, str) else v)]
     return [f for f in files if not os.path.exists(f)]
+
+
+def rebuilt_by_all(paths: list[str]) -> Callable[[Any], list[str]]:
+    """Rule all's input function for what the call must build again (damaged outputs it removed, report inputs
+    it found missing): it says so, once, when Snakemake evaluates it, which it does only where rule all is in
+    the DAG, a call of the whole workflow; a call with targets, which would not build them, says nothing."""
+    said: list[bool] = []
+
+    def inputs(_wildcards: Any) -> list[str]:
+        if paths and not said:
+            shown = ", ".join(paths[:3]) + (f" and {len(paths) - 3} more" if len(paths) > 3 else "")
+            print(f"missing or removed, this call rebuilds them: {shown}", file=sys.stderr)
+            said.append(True)
+        return paths
+
+    return inputs
 
 
 def existing_outputs(studies: list[str], results: str = "results") -> list[str]:

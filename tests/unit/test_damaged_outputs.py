@@ -70,3 +70,15 @@ def test_without_a_record_every_output_is_read_on_every_call(outputs, reads):
     plan.remove_damaged(outputs)
     plan.remove_damaged(outputs)
     assert reads == outputs + outputs
+
+
+def test_rule_alls_rebuild_input_names_what_the_call_rebuilds_once_and_only_when_evaluated(capsys):
+    from pipelines.planning.plan import rebuilt_by_all
+
+    inputs = rebuilt_by_all(["results/a/summary.parquet", "b", "c", "d"])
+    assert capsys.readouterr().err == ""  # a call with targets never evaluates it: it says nothing
+    assert inputs(None) == inputs(None) == ["results/a/summary.parquet", "b", "c", "d"]
+    assert (
+        capsys.readouterr().err
+        == "missing or removed, this call rebuilds them: results/a/summary.parquet, b, c and 1 more\n"
+    )
