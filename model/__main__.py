@@ -14,6 +14,7 @@ import sys
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
+from hydra.errors import HydraException
 from omegaconf import DictConfig, OmegaConf
 
 from . import ConfigError, RunCheckError, columns, simulate
@@ -129,6 +130,6 @@ if __name__ == "__main__":
         if not any(a.startswith("-") for a in sys.argv[1:]):  # one run, no sweep and no flag of Hydra's
             # a bad key or option named as the Python API names it, not by Hydra's "Could not override"
             compose([a for a in sys.argv[1:] if not a.lstrip("+~").startswith(("hydra.", "hydra/"))])
-    except ConfigError as exc:
+    except (ConfigError, HydraException) as exc:  # Hydra's own (a bad value's type, a sweep without -m)
         sys.exit(f"invalid configuration: {exc}")
     main()

@@ -612,7 +612,7 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
         A key that no file gives (a line deleted from a group file), naming the key and the file it belongs in.
     ConfigError
         An override of a key that is not in the config, or a group option without its file, naming the
-        closest key or option (a ConfigError and a ``hydra.errors.ConfigCompositionException``).
+        closest key or option.
     hydra.errors.OverrideParseException
         An override that is not in Hydra's override grammar.
 
@@ -625,7 +625,7 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
     >>> model.compose(["vehicle.mas_kg=285"])
     Traceback (most recent call last):
     ...
-    model.CompositionError: vehicle.mas_kg: not a config key (did you mean vehicle.mass_kg?); ...
+    model.ConfigError: vehicle.mas_kg: not a config key (did you mean vehicle.mass_kg?); ...
     """
     import os
 
@@ -657,30 +657,44 @@ def compose(overrides: list[str] | None = None, config_dir: str | None = None) -
     return cfg
 
 
-@functools.cache
-def _composition_error() -> type:
-    """The error of an override Hydra could not compose (a key not in the config, a group option with no
-    file), named as a ConfigError is and still a ConfigCompositionException, as Hydra raised it. Made on
-    first use: checking a config imports no Hydra."""
-    from hydra.errors import ConfigCompositionException
-
-    return type("CompositionError", (ConfigError, ConfigCompositionException), {"__module__": "model"})
-
-
 def group_options(config_dir: str, group: str) -> list[str]:
-    """The options of a config group: its folder's YAML files, less the schemas' own (schema_*)."""
+    """The options of a config group: the YAML files of its folder."""
     import os
 
     folder = os.path.join(config_dir, *group.split("."))
-    names = os.listdir(folder) if os.path.isdir(folder) else []
-    return sorted(f[:-5] for f in names if f.endswith(".yaml") and not f.startswith("schema_"))
+    return sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml")) if os.path.isdir(folder) else []
+
+
+def _options_with(config_dir: str, group: str, name: str) -> list[str]:
+    """The options of a group with options (OPTIONS: cycle by its source, ...) whose schema has key `name`,
+    each read for its discriminating key: cycle.path is a key of cycle=csv_file, cycle=ece15, cycle=mat_file."""
+    import os
+
+    import yaml
+
+    key, schemas = OPTIONS.get(group, ("", {}))
+    found = []
+    for option in group_options(config_dir, group) if schemas else ():
+        try:
+            with open(os.path.join(config_dir, *group.split("."), f"{option}.yaml"), "rb") as fh:
+                doc = yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+        except (OSError, yaml.YAMLError):
+            continue
+        schema = schemas.get(doc.get(key)) if isinstance(doc, dict) else None
+        if schema is not None and name in {f.name for f in dataclasses.fields(schema)}:
+            found.append(f"{group}={option}")
+    return found
 
 
 def _unknown_override(exc: Exception, overrides: list[str], config_dir: str) -> ConfigError | None:
     """Hydra's "Could not override 'k'" (a key not in the config) and "Could not find 'group/option'" (a
-    group option with no file) as a ConfigError naming the key, the closest known key and every known one."""
+    group option with no file) as a ConfigError naming the key, the closest known key and every known one;
+    None (Hydra's own words) for an override it cannot read (a package, a nested group's path)."""
     import difflib
+    import os
     import re
+
+    from . import composition
 
     text = str(exc)
     missing = re.search(r"Could not find '([^']+)/([^']+)'", text)
@@ -688,19 +702,21 @@ def _unknown_override(exc: Exception, overrides: list[str], config_dir: str) -> 
         group, option = missing.group(1).replace("/", "."), missing.group(2)
         options = group_options(config_dir, group)
         close = difflib.get_close_matches(option, options, n=1)
-        return _composition_error()(
+        return ConfigError(
             f"{group}={option}: no file conf/{group.replace('.', '/')}/{option}.yaml"
             + (f" (did you mean {group}={close[0]}?)" if close else "")
             + f"; expected one of {options}"
         )
     unknown = re.match(r"Could not override '([^']+)'", text)
-    if not unknown:
+    if not unknown or any(ch in unknown.group(1) for ch in "@/"):
         return None
     key = unknown.group(1)
-    rest = [o for o in overrides if override_key(o) != key]
+    # the config as the call's group choices make it, whatever its values: a second typo, or a value the
+    # choices leave missing (cycle=csv_file's path), does not hide the first
+    choices = [o for o in overrides if os.path.isdir(os.path.join(config_dir, *override_key(o).split(".")))]
     try:
-        node = compose(rest, config_dir=config_dir)
-    except Exception:  # the rest does not compose either: Hydra's own words
+        node, _choices = composition.compose(config_dir, choices)
+    except Exception:  # the choices do not compose either: Hydra's own words
         return None
     parts = key.split(".")
     depth = 0
@@ -712,16 +728,10 @@ def _unknown_override(exc: Exception, overrides: list[str], config_dir: str) -> 
     prefix = ".".join(parts[:depth]) + "." if depth else ""
     name, known = parts[depth], sorted(str(k) for k in node)
     close = difflib.get_close_matches(name, known, n=1)
-    # a key of another option of the group (cycle.path of cycle=csv_file on a breakpoints cycle)
-    group = prefix[:-1]
-    elsewhere = sorted(
-        f"{group}.{OPTIONS[group][0]}={option}"
-        for option, schema in OPTIONS.get(group, ("", {}))[1].items()
-        if name in {f.name for f in dataclasses.fields(schema)}
-    )
-    return _composition_error()(
+    elsewhere = _options_with(config_dir, prefix[:-1], name) if prefix else []  # cycle.path on a breakpoints cycle
+    return ConfigError(
         f"{prefix}{name}: not a config key"
-        + (f" here; a key of {', '.join(elsewhere)}" if elsewhere else "")
+        + (f" of this {prefix[:-1]}; a key of {', '.join(elsewhere)}" if elsewhere else "")
         + (f" (did you mean {prefix}{close[0]}?)" if close and not elsewhere else "")
-        + f"; expected one of {[prefix + k for k in known]} (a key of your own: +{key}=...)"
+        + f"; expected one of {[prefix + k for k in known]}"
     )

@@ -99,15 +99,19 @@ def test_a_bad_override_raises_what_hydra_raises(overrides, error):
         (["vehicle.mas_kg=285"], "vehicle.mas_kg: not a config key (did you mean vehicle.mass_kg?); expected one of"),
         (["battery.cel.capacity_ah=3"], "battery.cel: not a config key (did you mean battery.cell?)"),
         (["motor=no_such_motor"], "motor=no_such_motor: no file conf/motor/no_such_motor.yaml; expected one of"),
-        (["cycle.path=a.csv"], "cycle.path: not a config key here; a key of cycle.source=csv, cycle.source=mat"),
+        (["cycle.path=a.csv"], "cycle.path: not a config key of this cycle; a key of cycle=csv_file, cycle=ece15,"),
     ],
 )
-def test_an_unknown_key_or_option_is_named_with_the_closest_known_one_and_is_still_hydras_error(overrides, message):
+def test_an_unknown_key_or_option_is_named_with_the_closest_known_one(overrides, message):
     with pytest.raises(ConfigError) as err:
         compose(overrides)
-    assert isinstance(err.value, ConfigCompositionException)
     assert message in str(err.value), str(err.value)
-    assert "schema_" not in str(err.value)
+    assert "schema_" not in str(err.value) and "+" not in str(err.value)  # nor Hydra's advice to add the typo
+
+
+def test_a_key_typo_is_named_though_the_group_choice_leaves_another_value_missing():
+    with pytest.raises(ConfigError, match=r"cycle.pth: not a config key \(did you mean cycle.path\?\)"):
+        compose(["cycle=csv_file", "cycle.pth=a.csv"])
 
 
 def test_a_groups_schema_file_is_refused_as_an_option_naming_the_options():
@@ -130,7 +134,7 @@ def test_a_changed_file_of_the_tree_is_composed_again(tmp_path):
 def test_a_new_option_of_a_group_is_found_in_a_copy_of_the_tree(tmp_path):
     conf = tmp_path / "conf"
     shutil.copytree(CONF, conf)
-    with pytest.raises(ConfigCompositionException):
+    with pytest.raises(ConfigError, match="motor=copied: no file conf/motor/copied.yaml"):
         compose(["motor=copied"], str(conf))
     shutil.copy(conf / "motor" / "pmsm_8p4kw_losses.yaml", conf / "motor" / "copied.yaml")
     assert_as_hydra(["motor=copied"], str(conf))

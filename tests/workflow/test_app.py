@@ -122,6 +122,7 @@ def test_the_example_notebook_runs_and_writes_its_figures(tmp_path):
         ("cycle=csv_file", "invalid configuration: cycle.path: missing in conf/cycle/csv_file.yaml"),
         ("vehicle.mass=250", "invalid configuration: vehicle.mass: not a config key (did you mean vehicle.mass_kg?)"),
         ("cycle=wltp", "invalid configuration: cycle=wltp: no file conf/cycle/wltp.yaml; expected one of"),
+        ("vehicle.mass_kg=heavy", "invalid configuration: Error merging override vehicle.mass_kg=heavy"),
     ],
 )
 def test_a_bad_run_is_refused_naming_the_key_without_a_traceback(tmp_path, override, message):
