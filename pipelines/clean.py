@@ -14,7 +14,7 @@ next run rebuilds it, if its study file is still there).
 
 Only a name that is a study or a decision is taken: one with a file in ``conf/study/`` or
 ``conf/decision/``, or whose outputs are a study's (``results/<name>/`` holding a summary or
-batches, report files named for it, or job logs of a run that failed before any result). The
+batches, report files named for it, or batch job logs of a run that failed before any result). The
 folders of ``results/`` that are no study's (``runs``, ``logs``, ...: pipelines/core/names.py) are
 refused by name.
 """
@@ -23,6 +23,7 @@ import argparse
 import contextlib
 import glob
 import os
+import re
 import shutil
 import sys
 
@@ -37,8 +38,12 @@ from pipelines.repro.baseline import read_baseline_studies
 # What names a report file of a study or a decision: report/{tables,figures,figures/data}/<prefix><name>.*
 REPORT_PREFIXES = ("study_", "sensitivity_", "decision_")
 REPORT_FOLDERS = ("report/tables", "report/figures", "report/figures/data")
-# What a batch job writes in a point's folder, whatever the study's outputs
-POINT_NAMES = tuple(sorted({name for names in POINT_FILES.values() for name in names}))
+# The files the workflow writes in results/<study>/: its summary, its batch tables (batches/<batch>.parquet,
+# a batch named all or by hex digits, pipelines/planning/batches.py) and each point's files, whatever the
+# study's outputs
+SUMMARY_FILE = re.compile(r"summary\.parquet")
+BATCH_FILE = re.compile(r"(all|[0-9a-f]+)\.parquet")
+POINT_FILE = re.compile("|".join(sorted(re.escape(n) for names in POINT_FILES.values() for n in names)))
 
 
 def report_files(name: str, workdir: str = ".") -> list[str]:
@@ -58,18 +63,23 @@ def is_study_results(folder: str) -> bool:
     return os.path.isfile(os.path.join(folder, "summary.parquet")) or os.path.isdir(os.path.join(folder, "batches"))
 
 
-def _written(name: str, names: tuple[str, ...], suffix: str = "") -> bool:
-    """Whether a file named `name` is one the workflow writes (one of `names`, or any name ending in `suffix`),
-    or a temporary of one (model/io.py: ``.<name>.<host>.<pid>.<random>.tmp``)."""
+def _written(name: str, pattern: re.Pattern) -> bool:
+    """Whether a file named `name` is one the workflow writes (its name matches `pattern`), or a temporary of
+    one (model/io.py: ``.<name>.<host>.<pid>.<random>.tmp``)."""
     if name.startswith(".") and name.endswith(TEMP_SUFFIX):
         name = name[1 : -len(TEMP_SUFFIX)].rsplit(".", 3)[0]
-    return name in names or bool(suffix) and name.endswith(suffix) and not name.startswith(".")
+    return pattern.fullmatch(name) is not None
+
+
+def _is_point_folder(name: str) -> bool:
+    """A point's folder is named by its id: ``key=value,...``, ``i=0042`` of a sampled design, ``base``."""
+    return name == "base" or "=" in name
 
 
 def results_entries(study: str, workdir: str = ".") -> tuple[list[str], list[str]]:
     """What is in ``results/<study>/``, relative to the working directory: the files the workflow writes there
-    (its summary, its batch tables, each point's files) and everything else (a user's notes, an analysis):
-    ``clean`` deletes the first and keeps the second."""
+    (its summary, its batch tables, each point's files) and everything else (a user's notes, an analysis, a
+    folder of their own): ``clean`` deletes the first and keeps the second."""
     top = os.path.join(workdir, "results", study)
     ours: list[str] = []
     other: list[str] = []
@@ -77,12 +87,13 @@ def results_entries(study: str, workdir: str = ".") -> tuple[list[str], list[str
         return ours, other
     for entry in sorted(os.listdir(top)):
         path, rel = os.path.join(top, entry), f"results/{study}/{entry}"
-        if os.path.isdir(path) and not os.path.islink(path):
-            names, suffix = ((), ".parquet") if entry == "batches" else (POINT_NAMES, "")
+        folder = os.path.isdir(path) and not os.path.islink(path)
+        if folder and (entry == "batches" or _is_point_folder(entry)):
+            pattern = BATCH_FILE if entry == "batches" else POINT_FILE
             for sub in sorted(os.listdir(path)):
                 plain = os.path.isfile(os.path.join(path, sub)) and not os.path.islink(os.path.join(path, sub))
-                (ours if plain and _written(sub, names, suffix) else other).append(f"{rel}/{sub}")
-        elif os.path.isfile(path) and not os.path.islink(path) and _written(entry, ("summary.parquet",)):
+                (ours if plain and _written(sub, pattern) else other).append(f"{rel}/{sub}")
+        elif not folder and os.path.isfile(path) and not os.path.islink(path) and _written(entry, SUMMARY_FILE):
             ours.append(rel)
         else:
             other.append(rel)
@@ -124,14 +135,16 @@ def refuse_unknown(name: str, workdir: str, conf_dir: str) -> None:
     files = [os.path.join(conf_dir, kind, f"{name}.yaml") for kind in ("study", "decision")]
     if any(os.path.isfile(f) for f in files):
         return
-    if is_study_results(os.path.join(workdir, "results", name)) or report_files(name, workdir) or _logs(name, workdir):
+    if is_study_results(os.path.join(workdir, "results", name)) or report_files(name, workdir):
         return
+    if os.path.isdir(os.path.join(workdir, "results", "logs", "simulate_batch", name)):
+        return  # a study's batch logs: a run that failed before any result
     known = sorted(
         {os.path.splitext(f)[0] for kind in ("study", "decision") for f in _yaml_files(os.path.join(conf_dir, kind))}
     )
     raise ValueError(
         f"{name}: not a study or a decision: no {files[0]} nor {files[1]}, and no results/{name}/ of a study, "
-        f"report files or job logs of one in {os.path.abspath(workdir)}; expected one of {known}"
+        f"report files or batch job logs of one in {os.path.abspath(workdir)}; expected one of {known}"
     )
 
 
@@ -161,17 +174,22 @@ def clean(
                 shutil.rmtree(path)
             else:
                 os.remove(path)
-        _remove_empty_folders(os.path.join(workdir, "results", study))
+        _remove_emptied_folders(os.path.join(workdir, "results", study))
     return paths
 
 
-def _remove_empty_folders(top: str) -> None:
-    """The folders of results/<study>/ that deleting the workflow's files left empty, and it if it is."""
+def _remove_emptied_folders(top: str) -> None:
+    """The workflow's folders of results/<study>/ (batches/, the points') that deleting its files left empty,
+    then results/<study>/ itself if nothing is left in it; a folder of the user's stays, empty or not."""
     if not os.path.isdir(top) or os.path.islink(top):
         return
-    for folder, _subfolders, _files in os.walk(top, topdown=False):
-        with contextlib.suppress(OSError):  # not empty: a user's file is in it
-            os.rmdir(folder)
+    for entry in os.listdir(top):
+        path = os.path.join(top, entry)
+        if (entry == "batches" or _is_point_folder(entry)) and os.path.isdir(path) and not os.path.islink(path):
+            with contextlib.suppress(OSError):  # not empty: a user's file is in it
+                os.rmdir(path)
+    with contextlib.suppress(OSError):
+        os.rmdir(top)
 
 
 def main(argv: list[str] | None = None) -> int:

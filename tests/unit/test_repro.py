@@ -726,3 +726,32 @@ def test_clean_takes_a_study_whose_file_is_gone_and_whose_failed_run_left_only_l
     (work / "results" / "logs" / "simulate_batch" / "gone" / "all.log").write_text("Traceback ...")
     assert clean.main(["gone", "-d", str(work), "--conf", str(conf)]) == 0
     assert not (work / "results" / "logs" / "simulate_batch" / "gone").exists()
+
+
+def test_clean_keeps_a_users_folder_and_parquet_named_like_the_workflows_files(tmp_path):
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)
+    top = tmp_path / "work" / "results" / "mine"
+    (top / "batches").mkdir(parents=True)
+    (top / "summary.parquet").write_text("x")
+    (top / "batches" / "a3.parquet").write_text("x")
+    (top / "batches" / "my_compare.parquet").write_text("a user's")
+    (top / "my analysis").mkdir()
+    (top / "my analysis" / "config.yaml").write_text("a user's")
+    (top / "empty of mine").mkdir()
+    assert clean.main(["mine", "-d", str(tmp_path / "work"), "--conf", str(conf)]) == 0
+    left = sorted(str(p.relative_to(top)) for p in top.rglob("*"))
+    assert left == ["batches", "batches/my_compare.parquet", "empty of mine", "my analysis", "my analysis/config.yaml"]
+
+
+def test_clean_refuses_a_name_whose_only_logs_are_of_no_study(tmp_path):
+    from pipelines import clean
+
+    conf = repro_conf(tmp_path)
+    work = tmp_path / "work"
+    (work / "results" / "logs" / "calibrate_cell").mkdir(parents=True)
+    (work / "results" / "logs" / "calibrate_cell" / "nissan_leaf_2013.log").write_text("a calibration's log")
+    with pytest.raises(ValueError, match="nissan_leaf_2013: not a study or a decision"):
+        clean.clean("nissan_leaf_2013", str(work), str(conf))
+    assert (work / "results" / "logs" / "calibrate_cell" / "nissan_leaf_2013.log").exists()
