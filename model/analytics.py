@@ -52,7 +52,9 @@ def remaining_energy_j(soc: np.ndarray, run: RawRun) -> np.ndarray:
 def range_full_km(c: Config) -> float:
     """R_full of the linear estimator, Eq. (15), for this pack: analytics.range_full_km is the full range of
     a pack of analytics.range_full_pack_kwh, and another pack's scales with its rated energy, as the paper's
-    Table 6 scales it (77, 95 and 114 km for 4.61, 5.76 and 6.91 kWh)."""
+    Table 6 scales its estimate with the pack's energy (~77, ~95 and ~114 km for 4.61, 5.76 and 6.91 kWh; the
+    ratio of energies gives 76, 95 and 114). It is a rated range, at the reference pack's energy per km: what a
+    heavier pack costs per km is in the driven range (range_to_cutoff_km), not here."""
     return c.analytics.range_full_km * (battery.nominal_energy_kwh(c.battery) / c.analytics.range_full_pack_kwh)
 
 

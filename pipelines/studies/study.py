@@ -327,13 +327,16 @@ def check_size(path: str, count: int, max_points: int | None, limit: int) -> Non
 
 def refuse_other_suffixes(conf_dir: str, groups: tuple[str, ...] = ("study", "decision")) -> None:
     """A study or decision file named *.yml would be left out without a word: it is refused, naming it."""
+    from model.schema import shown_path
+
     for group in groups:
         folder = os.path.join(conf_dir, group)
         for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else ():
-            if name.endswith(".yml"):
+            stem, suffix = os.path.splitext(name)
+            if not name.startswith(".") and suffix.lower() in (".yml", ".yaml") and suffix != ".yaml":
                 raise StudyError(
-                    f"{os.path.join('conf', group, name)}: a {group} file is read only as <name>.yaml; "
-                    f"expected {name[:-4]}.yaml"
+                    f"{shown_path(os.path.join(folder, name))}: a {group} file is read only as <name>.yaml; "
+                    f"expected {stem}.yaml"
                 )
 
 
@@ -547,7 +550,9 @@ class Resolver:
                     f"{study.path}: timeseries_dt_s={study.timeseries_dt_s}: expected a whole multiple "
                     f"of sim.output_dt_s={obj.sim.output_dt_s} (point {point.id})"
                 )
-        cycle = (obj.cycle.source, _cycle_file(obj))
+        # a logged drive is read once per reading of it: its file and how (its columns, units, variable, offset)
+        path = _cycle_file(obj)
+        cycle = (obj.cycle.source, path, repr(obj.cycle) if path is not None else None)
         if cycle not in self._cycles_found:
             check_cycle_file(study, point, obj)
             self._cycles_found.add(cycle)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import model
+from model import analytics
 from tests.helpers import cfg
 
 PORTS = [
@@ -78,16 +79,20 @@ def test_linear_range_starts_at_r_full_and_follows_soc(reference):
     assert np.allclose(ts.soc_range_km, 95.0 * ts.soc)
 
 
-@pytest.mark.parametrize(("modules", "full_km"), [(4, 76.0), (5, 95.0), (6, 114.0)])
-def test_the_linear_range_of_a_full_pack_scales_with_its_rated_energy_as_table_6_does(modules, full_km):
-    """95 km for the paper's 5.76 kWh pack; 4.608 and 6.912 kWh for 4 and 6 modules (Table 6: ~77 and ~114)."""
+def test_the_linear_range_of_the_papers_pack_is_its_r_full_exactly():
+    assert analytics.range_full_km(model.to_config(cfg())) == 95.0
+
+
+@pytest.mark.parametrize(("modules", "full_km"), [(4, 76.0), (6, 114.0)])
+def test_the_linear_range_of_a_full_pack_scales_with_its_rated_energy(modules, full_km):
+    """4.608 and 6.912 kWh for 4 and 6 modules against the paper's 5.76 (its Table 6: ~77 and ~114 km)."""
     c = cfg(f"battery.modules_in_series={modules}")
-    assert model.analytics.range_full_km(model.to_config(c)) == pytest.approx(full_km, rel=1e-12)
+    assert analytics.range_full_km(model.to_config(c)) == pytest.approx(full_km, rel=1e-12)
 
 
 def test_the_linear_range_halves_with_half_the_cells_in_parallel():
     c = model.to_config(cfg("battery.cells_in_parallel=8"))
-    assert model.analytics.range_full_km(c) == pytest.approx(47.5, rel=1e-12)
+    assert analytics.range_full_km(c) == pytest.approx(47.5, rel=1e-12)
 
 
 def test_energy_range_waits_for_the_warm_up(reference):

@@ -258,6 +258,15 @@ def test_a_study_file_named_yml_is_refused_not_left_out(conf):
         Plan.load(str(conf))
 
 
+def test_a_study_file_named_yaml_in_capitals_is_refused_and_a_hidden_file_is_not(conf):
+    from pipelines.studies.reader import load as read_all
+
+    (conf / "study" / "._vehicle_mass.yml").write_text("")  # an archiver's shadow file: not a study
+    (conf / "study" / "mine.YAML").write_text("description: x\nscenario: reference\naxes: {}\n")
+    with pytest.raises(StudyError, match=r"study/mine.YAML: a study file is read only as <name>.yaml; expected mine"):
+        read_all(str(conf))
+
+
 def test_a_syntax_error_names_the_study_file_as_in_conf(conf):
     message = refused(conf, "axes: [\n")
     assert "not valid YAML" in message, message
@@ -277,6 +286,15 @@ def test_a_logged_drive_whose_time_goes_back_is_refused_before_any_job_naming_th
     message = refused(conf, f"axes:\n  cycle: csv_file\n  cycle.path: [{tmp_path}/good.csv, {tmp_path}/bad.csv]\n")
     assert "point cycle=csv_file,cycle.path=bad.csv-" in message and "(axes.cycle.path)" in message, message
     assert "time must increase, but line 4 has time_s=1 after 2 on line 3" in message, message
+
+
+def test_a_logged_drive_read_with_a_column_it_lacks_is_refused_though_another_reading_passed(conf, tmp_path):
+    (tmp_path / "lap.csv").write_text("time_s,speed_kmh\n0,0\n1,5\n2,10\n")
+    text = (
+        f"fixed:\n  cycle: csv_file\n  cycle.path: {tmp_path}/lap.csv\naxes:\n  cycle.columns.speed: speed_kmh, nope\n"
+    )
+    message = refused(conf, text)
+    assert "point cycle.columns.speed=nope" in message and "'nope'" in message, message
 
 
 def test_a_missing_cycle_file_set_by_the_scenario_is_refused(conf):
