@@ -131,5 +131,6 @@ if __name__ == "__main__":
             # a bad key or option named as the Python API names it, not by Hydra's "Could not override"
             compose([a for a in sys.argv[1:] if not a.lstrip("+~").startswith(("hydra.", "hydra/"))])
     except (ConfigError, HydraException) as exc:  # Hydra's own (a bad value's type, a sweep without -m)
-        sys.exit(f"invalid configuration: {exc}")
+        print(f"invalid configuration: {exc}", file=sys.stderr)
+        sys.exit(2)  # as main() exits on a bad config, whichever check found it
     main()

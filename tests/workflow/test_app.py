@@ -127,6 +127,6 @@ def test_the_example_notebook_runs_and_writes_its_figures(tmp_path):
 )
 def test_a_bad_run_is_refused_naming_the_key_without_a_traceback(tmp_path, override, message):
     proc = app(tmp_path / "run", override)
-    assert proc.returncode != 0
+    assert proc.returncode == 2
     assert message in proc.stderr, proc.stderr
     assert "Traceback" not in proc.stderr and "HYDRA_FULL_ERROR" not in proc.stderr, proc.stderr
