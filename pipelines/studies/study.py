@@ -341,11 +341,10 @@ def refuse_other_suffixes(conf_dir: str, groups: tuple[str, ...] = ("study", "de
 
 
 def available(conf_dir: str, group: str) -> list[str]:
-    """The options of a config group: the YAML files of conf/<group>/."""
-    folder = os.path.join(conf_dir, group)
-    if not os.path.isdir(folder):
-        return []
-    return sorted(os.path.splitext(f)[0] for f in os.listdir(folder) if f.endswith(".yaml"))
+    """The options of a config group: the YAML files of conf/<group>/ (``battery/cell``, or with dots)."""
+    from model.configure import group_options
+
+    return group_options(conf_dir, group.replace("/", "."))
 
 
 # --------------------------------------------------------------------------
